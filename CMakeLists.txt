@@ -1,0 +1,44 @@
+# strahl: an educational Whitted raytracer with a volume-by-ray-casting mode.
+cmake_minimum_required(VERSION 3.25)
+project(strahl VERSION 0.1.0 DESCRIPTION "educational Whitted raytracer" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRAHL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(STRAHL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STRAHL_BUILD_TESTS "Build the test suite" ON)
+
+# Warnings and sanitizers travel as an INTERFACE target, linked by every target of ours.
+add_library(strahl_options INTERFACE)
+target_compile_options(strahl_options INTERFACE -Wall -Wextra -Wshadow -Wconversion
+    $<$<BOOL:${STRAHL_WARNINGS_AS_ERRORS}>:-Werror>)
+if(STRAHL_SANITIZE)
+    target_compile_options(strahl_options INTERFACE -fsanitize=address,undefined
+        -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(strahl_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(glm CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(OpenImageIO CONFIG REQUIRED)
+# Debian's OpenImageIO target names /usr/include/opencv4, which does not exist without OpenCV.
+foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
+    get_target_property(oiio_includes ${oiio_target} INTERFACE_INCLUDE_DIRECTORIES)
+    list(FILTER oiio_includes EXCLUDE REGEX "opencv4")
+    set_target_properties(${oiio_target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${oiio_includes}")
+endforeach()
+
+add_subdirectory(src)
+
+if(STRAHL_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,12 @@
+// The subcommands of the strahl executable: each registers its flags on the CLI11 app and
+// runs when chosen. Commands throw InputError or RuntimeFailure; main() picks the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace strahl {
+
+/// `strahl render`: registers the subcommand; the returned function runs it.
+std::function<int()> add_render_command(CLI::App& app);
+
+}  // namespace strahl

@@ -1,0 +1,44 @@
+// The strahl executable: parses the command line and runs one subcommand. The only place that
+// turns errors into messages and exit codes: 0 success, 1 runtime failure, 2 bad input.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#include <cstdio>
+#include <new>
+
+#include "app/commands.h"
+#include "core/diag.h"
+
+int main(int argc, char** argv) {
+    using namespace strahl;
+    CLI::App app{"strahl: an educational Whitted raytracer", "strahl"};
+    app.set_version_flag("--version", std::string("strahl ") + STRAHL_VERSION);
+    app.require_subcommand(1);
+    app.footer("Run 'strahl COMMAND --help' for a command's options.");
+
+    std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+    auto render = add_render_command(app);
+    commands.emplace_back(app.get_subcommand("render"), render);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        int code = app.exit(e);
+        return code == 0 ? 0 : 2;
+    }
+
+    try {
+        for (auto& [cmd, run] : commands)
+            if (cmd->parsed()) return run();
+    } catch (const InputError& e) {
+        fmt::print(stderr, "{}\n", e.diagnostic());
+        return 2;
+    } catch (const RuntimeFailure& e) {
+        fmt::print(stderr, "strahl: error: {}\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        fmt::print(stderr, "strahl: error: out of memory\n");
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,64 @@
+// The one home of the core's tolerances and the small numerical helpers built on them.
+// Every epsilon used by geometry, shading or rendering is named here, once.
+#pragma once
+
+#include "core/math.h"
+
+namespace strahl {
+
+/// A chord shorter than this fraction of the shape's size is a touch (a tangent ray), not an
+/// entry plus an exit. Quadrics lose about sqrt(machine epsilon) ~ 1.5e-8 of precision in the
+/// chord near tangency, so the threshold sits well above that; it is far below anything a
+/// pixel or a volume estimate can see.
+inline constexpr double kTouchRel = 1e-6;
+
+/// |d·n| <= kParallelRel·|d|·|n| means the ray runs parallel to a plane or an axis.
+inline constexpr double kParallelRel = 1e-12;
+
+/// Secondary rays start this far off the surface, scaled by the hit point's magnitude
+/// (mitsuba's (1 + max|p|)·ε), so the offset is right at every scale of the scene.
+inline constexpr double kOffsetRel = 1e-9;
+
+/// Shadow rays stop this fraction short of the light.
+inline constexpr double kShadowEps = 1e-9;
+
+/// Two vectors are parallel when |a×b| <= kDegenerateRel·|a|·|b| (e.g. camera up vs. view).
+inline constexpr double kDegenerateRel = 1e-9;
+
+/// The solid checker pattern is evaluated this fraction of a square below the surface, so a
+/// plane lying exactly on a checker boundary gets one colour, not noise.
+inline constexpr double kCheckerNudge = 1e-6;
+
+/// Move a point off a surface along its normal, to the side `towards` points to.
+inline Vec3 offset_origin(const Vec3& p, const Vec3& normal, const Vec3& towards) {
+    double offset = kOffsetRel * (1.0 + max_abs_component(p));
+    return glm::dot(normal, towards) >= 0.0 ? p + offset * normal : p - offset * normal;
+}
+
+/// Roots of |o + t·d|² = r² for a 2D or 3D offset `o` from the centre (sphere, or cylinder in
+/// the plane across its axis), in the closest-approach form: t_mid is the parameter of the point
+/// nearest the centre and half² the squared half-chord in units of t. This keeps full precision
+/// when the ray starts far away (Haines et al., "Precision Improvements for Ray/Sphere
+/// Intersection", Ray Tracing Gems, 2019).
+struct QuadricRoots {
+    double t_mid = 0.0;
+    double half = 0.0;   ///< half the chord in t; the roots are t_mid ± half
+    bool touch = false;  ///< the chord is too short to be anything but a tangent
+};
+
+template <class V>
+inline bool solve_centered_quadric(const V& o, const V& d, double radius, QuadricRoots& out) {
+    double dd = glm::dot(d, d);
+    if (!(dd > 0.0)) return false;
+    double t_mid = -glm::dot(o, d) / dd;
+    V closest = o + t_mid * d;
+    double h2 = radius * radius - glm::dot(closest, closest);
+    double touch_h = 0.5 * kTouchRel * radius;
+    if (h2 < 0.0) return false;
+    out.t_mid = t_mid;
+    out.touch = h2 <= touch_h * touch_h;
+    out.half = out.touch ? 0.0 : std::sqrt(h2 / dd);
+    return true;
+}
+
+}  // namespace strahl

@@ -1,0 +1,28 @@
+// Axis-aligned bounding boxes, for acceleration structures and for fitting volume-mode views.
+#pragma once
+
+#include "core/math.h"
+
+namespace strahl {
+
+struct Bounds {
+    Vec3 lo{kInfinity};
+    Vec3 hi{-kInfinity};
+
+    bool empty() const { return lo.x > hi.x || lo.y > hi.y || lo.z > hi.z; }
+    bool finite() const { return is_finite(lo) && is_finite(hi); }
+    Vec3 center() const { return 0.5 * (lo + hi); }
+    Vec3 extent() const { return hi - lo; }
+
+    void expand(const Vec3& p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    void expand(const Bounds& b) {
+        lo = glm::min(lo, b.lo);
+        hi = glm::max(hi, b.hi);
+    }
+    static Bounds infinite() { return {Vec3{-kInfinity}, Vec3{kInfinity}}; }
+};
+
+}  // namespace strahl

@@ -1,0 +1,191 @@
+// Ray–cylinder intersection: the quadric across the axis (closest-approach form) and, for the
+// capped solid, the slab between the two cap planes. The coursework's derivation is in
+// docs/math.md; its worked example is a test.
+#include "geometry/cylinder.h"
+
+#include <cmath>
+
+#include "core/numeric.h"
+
+namespace strahl {
+
+namespace {
+
+/// An interval of the line with the part of the surface at each end.
+struct Chord {
+    double t_in = -kInfinity;
+    double t_out = kInfinity;
+    Part part_in = Part::surface;
+    Part part_out = Part::surface;
+    bool touch = false;
+};
+
+/// The line in the cylinder's frame: offsets along the axis and across it.
+struct AxisFrame {
+    double h0, dh;  ///< axial coordinate of the origin and its rate along the ray
+    Vec3 o_perp, d_perp;
+};
+
+AxisFrame axis_frame(const Cylinder& c, const Ray& ray) {
+    Vec3 o = ray.origin - c.base;
+    AxisFrame f;
+    f.h0 = glm::dot(o, c.axis);
+    f.dh = glm::dot(ray.dir, c.axis);
+    f.o_perp = o - f.h0 * c.axis;
+    f.d_perp = ray.dir - f.dh * c.axis;
+    return f;
+}
+
+bool runs_parallel(double component, const Vec3& dir) {
+    return std::abs(component) <= kParallelRel * glm::length(dir);
+}
+
+/// The chord of the infinite cylinder; false if the line misses it.
+bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& out) {
+    if (runs_parallel(glm::length(f.d_perp), ray.dir)) {
+        // Along the axis: inside for ever or never.
+        if (glm::dot(f.o_perp, f.o_perp) >= c.radius * c.radius) return false;
+        out = Chord{};
+        return true;
+    }
+    QuadricRoots r;
+    if (!solve_centered_quadric(f.o_perp, f.d_perp, c.radius, r)) return false;
+    out = Chord{r.t_mid - r.half, r.t_mid + r.half, Part::surface, Part::surface, r.touch};
+    return true;
+}
+
+/// The chord of the closed, capped cylinder: the side chord clipped to the slab between caps.
+bool capped_chord(const Cylinder& c, const Ray& ray, Chord& out) {
+    AxisFrame f = axis_frame(c, ray);
+    Chord side;
+    if (!side_chord(c, f, ray, side)) return false;
+    Chord slab;
+    if (runs_parallel(f.dh, ray.dir)) {
+        if (f.h0 < 0.0 || f.h0 > c.height) return false;
+    } else {
+        double t_base = -f.h0 / f.dh;
+        double t_top = (c.height - f.h0) / f.dh;
+        if (t_base < t_top)
+            slab = {t_base, t_top, Part::cap_base, Part::cap_top, false};
+        else
+            slab = {t_top, t_base, Part::cap_top, Part::cap_base, false};
+    }
+    out = side.t_in >= slab.t_in ? side : slab;
+    out.t_out = side.t_out <= slab.t_out ? side.t_out : slab.t_out;
+    out.part_out = side.t_out <= slab.t_out ? side.part_out : slab.part_out;
+    if (out.t_in > out.t_out) return false;
+    // A tangent to the side, or a line through the rim, leaves a chord of (almost) no length.
+    double chord = (out.t_out - out.t_in) * glm::length(ray.dir);
+    out.touch = side.touch || chord <= kTouchRel * c.radius;
+    return true;
+}
+
+bool within_height(const Cylinder& c, const AxisFrame& f, double t) {
+    double h = f.h0 + t * f.dh;
+    return h >= 0.0 && h <= c.height;
+}
+
+}  // namespace
+
+Cylinder make_cylinder(const Vec3& base, const Vec3& top, double radius, CylinderKind kind) {
+    Cylinder c;
+    c.base = base;
+    c.top = top;
+    c.radius = radius;
+    c.kind = kind;
+    c.height = glm::length(top - base);
+    c.axis = (top - base) / c.height;
+    return c;
+}
+
+std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range) {
+    Chord chord;
+    if (c.kind == CylinderKind::capped) {
+        if (!capped_chord(c, ray, chord) || chord.touch) return std::nullopt;
+        if (range.surrounds(chord.t_in)) return Hit{chord.t_in, -1, chord.part_in};
+        if (range.surrounds(chord.t_out)) return Hit{chord.t_out, -1, chord.part_out};
+        return std::nullopt;
+    }
+    AxisFrame f = axis_frame(c, ray);
+    if (!side_chord(c, f, ray, chord) || chord.touch) return std::nullopt;
+    bool bounded = c.kind == CylinderKind::open;
+    for (double t : {chord.t_in, chord.t_out}) {
+        if (range.surrounds(t) && (!bounded || within_height(c, f, t)))
+            return Hit{t, -1, Part::surface};
+    }
+    return std::nullopt;
+}
+
+void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
+    Chord chord;
+    if (c.kind == CylinderKind::capped) {
+        if (!capped_chord(c, line, chord)) return;
+        if (chord.touch) {
+            out.push_back({0.5 * (chord.t_in + chord.t_out), CrossingKind::touch, chord.part_in});
+            return;
+        }
+        out.push_back({chord.t_in, CrossingKind::enter, chord.part_in});
+        out.push_back({chord.t_out, CrossingKind::exit, chord.part_out});
+        return;
+    }
+    AxisFrame f = axis_frame(c, line);
+    if (!side_chord(c, f, line, chord)) return;
+    bool bounded = c.kind == CylinderKind::open;
+    if (chord.touch) {
+        if (!bounded || within_height(c, f, chord.t_in))
+            out.push_back({chord.t_in, CrossingKind::touch, Part::surface});
+        return;
+    }
+    if (!bounded || within_height(c, f, chord.t_in))
+        out.push_back({chord.t_in, CrossingKind::enter, Part::surface});
+    if (!bounded || within_height(c, f, chord.t_out))
+        out.push_back({chord.t_out, CrossingKind::exit, Part::surface});
+}
+
+void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
+    Vec3 o = p - c.base;
+    double h = glm::dot(o, c.axis);
+    if (part == Part::cap_base) {
+        normal = -c.axis;
+        point = p - h * c.axis;
+        return;
+    }
+    if (part == Part::cap_top) {
+        normal = c.axis;
+        point = p - (h - c.height) * c.axis;
+        return;
+    }
+    Vec3 radial = o - h * c.axis;
+    double len = glm::length(radial);
+    if (len > 0.0) {
+        normal = radial / len;
+    } else {  // on the axis: only a degenerate cylinder gets here; pick any perpendicular
+        normal = glm::normalize(glm::cross(c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0}
+                                                                           : Vec3{0, 1, 0}));
+    }
+    point = c.base + h * c.axis + c.radius * normal;
+}
+
+Bounds bounds(const Cylinder& c) {
+    if (c.kind == CylinderKind::infinite) return Bounds::infinite();
+    // The caps are discs of the radius across the axis; their extent along each world axis
+    // is r·sqrt(1 - axis_i²).
+    Vec3 e = c.radius * glm::sqrt(glm::max(Vec3{0.0}, Vec3{1.0} - c.axis * c.axis));
+    Bounds b;
+    b.expand(c.base - e);
+    b.expand(c.base + e);
+    b.expand(c.top - e);
+    b.expand(c.top + e);
+    return b;
+}
+
+const char* to_string(CylinderKind kind) {
+    switch (kind) {
+        case CylinderKind::capped: return "capped";
+        case CylinderKind::open: return "open";
+        case CylinderKind::infinite: return "infinite";
+    }
+    return "?";
+}
+
+}  // namespace strahl

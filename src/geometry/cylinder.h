@@ -1,0 +1,36 @@
+// Cylinder around the axis from `base` to `top`: capped (a closed solid, the default), open (the
+// tube alone, a surface) or infinite (the whole axis line, no caps; an unbounded solid).
+#pragma once
+
+#include <optional>
+
+#include "core/range.h"
+#include "core/ray.h"
+#include "geometry/bounds.h"
+#include "geometry/crossing.h"
+
+namespace strahl {
+
+enum class CylinderKind : std::uint8_t { capped, open, infinite };
+
+struct Cylinder {
+    Vec3 base{0.0};
+    Vec3 top{0.0, 0.0, 1.0};
+    double radius = 1.0;
+    CylinderKind kind = CylinderKind::capped;
+    // Derived from base and top by make_cylinder(), kept because every query needs them.
+    Vec3 axis{0.0, 0.0, 1.0};  ///< unit vector from base to top
+    double height = 1.0;       ///< |top - base|
+};
+
+/// Requires base != top and radius > 0 (the scene builder checks both).
+Cylinder make_cylinder(const Vec3& base, const Vec3& top, double radius, CylinderKind kind);
+
+std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range);
+void crossings(const Cylinder& c, const Ray& line, CrossingList& out);
+void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+Bounds bounds(const Cylinder& c);  ///< infinite for CylinderKind::infinite
+
+const char* to_string(CylinderKind kind);
+
+}  // namespace strahl

@@ -1,0 +1,53 @@
+// Ray–plane intersection.
+#include "geometry/plane.h"
+
+#include <cmath>
+
+#include "core/numeric.h"
+
+namespace strahl {
+
+namespace {
+
+bool runs_parallel(const Plane& pl, const Ray& ray, double& dn) {
+    dn = glm::dot(ray.dir, pl.normal);
+    return std::abs(dn) <= kParallelRel * glm::length(ray.dir);
+}
+
+}  // namespace
+
+std::optional<Hit> first_hit(const Plane& pl, const Ray& ray, Range range) {
+    double dn;
+    if (runs_parallel(pl, ray, dn)) return std::nullopt;
+    double t = glm::dot(pl.point - ray.origin, pl.normal) / dn;
+    if (!range.surrounds(t)) return std::nullopt;
+    return Hit{t, -1, Part::surface};
+}
+
+void crossings(const Plane& pl, const Ray& line, CrossingList& out) {
+    double dn;
+    if (runs_parallel(pl, line, dn)) {
+        if (glm::dot(line.origin - pl.point, pl.normal) < 0.0) {
+            out.push_back({-kInfinity, CrossingKind::enter, Part::surface});
+            out.push_back({kInfinity, CrossingKind::exit, Part::surface});
+        }
+        return;
+    }
+    double t = glm::dot(pl.point - line.origin, pl.normal) / dn;
+    if (dn < 0.0) {  // heading into the half-space behind the normal
+        out.push_back({t, CrossingKind::enter, Part::surface});
+        out.push_back({kInfinity, CrossingKind::exit, Part::surface});
+    } else {
+        out.push_back({-kInfinity, CrossingKind::enter, Part::surface});
+        out.push_back({t, CrossingKind::exit, Part::surface});
+    }
+}
+
+void surface_at(const Plane& pl, const Vec3& p, Part, Vec3& point, Vec3& normal) {
+    normal = pl.normal;
+    point = p - glm::dot(p - pl.point, pl.normal) * pl.normal;
+}
+
+Bounds bounds(const Plane&) { return Bounds::infinite(); }
+
+}  // namespace strahl

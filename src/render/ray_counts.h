@@ -1,0 +1,24 @@
+// How many rays of each kind a render cast.
+#pragma once
+
+#include <cstdint>
+
+namespace strahl {
+
+struct RayCounts {
+    std::uint64_t camera = 0;
+    std::uint64_t shadow = 0;
+    std::uint64_t reflection = 0;
+    std::uint64_t refraction = 0;
+
+    std::uint64_t total() const { return camera + shadow + reflection + refraction; }
+    RayCounts& operator+=(const RayCounts& o) {
+        camera += o.camera;
+        shadow += o.shadow;
+        reflection += o.reflection;
+        refraction += o.refraction;
+        return *this;
+    }
+};
+
+}  // namespace strahl

@@ -1,0 +1,112 @@
+// Tiles, threads and the per-pixel sample loop.
+#include "render/render.h"
+
+#include <algorithm>
+#include <chrono>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include "render/camera.h"
+#include "render/sampling.h"
+#include "render/whitted.h"
+
+namespace strahl {
+
+namespace {
+
+constexpr int kTileSize = 16;
+
+struct Tile {
+    int x0, y0, x1, y1;
+};
+
+std::vector<Tile> make_tiles(const Region& r) {
+    std::vector<Tile> tiles;
+    for (int y = r.y0; y < r.y1; y += kTileSize)
+        for (int x = r.x0; x < r.x1; x += kTileSize)
+            tiles.push_back({x, y, std::min(x + kTileSize, r.x1), std::min(y + kTileSize, r.y1)});
+    return tiles;
+}
+
+}  // namespace
+
+int resolve_threads(int requested) {
+    if (requested > 0) return requested;
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+    const ImageSettings& settings = scene.image;
+    Region region = options.region;
+    if (region.pixels() <= 0) region = {0, 0, settings.width, settings.height};
+
+    RenderResult result;
+    result.image = Image(region.width(), region.height());
+    result.image.x_origin = region.x0;
+    result.image.y_origin = region.y0;
+    result.image.full_width = settings.width;
+    result.image.full_height = settings.height;
+
+    const CameraRig rig = make_camera_rig(scene.camera, settings.width, settings.height);
+    const std::vector<Vec2> samples = pixel_samples(settings.samples);
+    const std::vector<Tile> tiles = make_tiles(region);
+    const int threads = std::min(resolve_threads(options.threads),
+                                 std::max(1, static_cast<int>(tiles.size())));
+    result.threads = threads;
+
+    std::atomic<size_t> next_tile{0};
+    std::atomic<long long> pixels_done{0};
+    std::vector<RayCounts> counts(static_cast<size_t>(threads));
+    std::mutex mutex;
+    std::condition_variable finished_cv;
+    int finished = 0;
+
+    auto worker = [&](size_t id) {
+        TraceContext ctx{scene, counts[id]};
+        const double inv_samples = 1.0 / static_cast<double>(samples.size());
+        for (size_t t = next_tile++; t < tiles.size(); t = next_tile++) {
+            if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
+            const Tile& tile = tiles[t];
+            for (int y = tile.y0; y < tile.y1; ++y) {
+                for (int x = tile.x0; x < tile.x1; ++x) {
+                    Color sum{0.0};
+                    for (const Vec2& s : samples) {
+                        Ray ray = camera_ray(rig, x + s.x, y + s.y);
+                        ++ctx.counts.camera;
+                        sum += trace(ctx, ray, 1, 1.0);
+                    }
+                    result.image.set(x - region.x0, y - region.y0, sum * inv_samples);
+                }
+            }
+            pixels_done += static_cast<long long>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
+        }
+        std::lock_guard lock(mutex);
+        ++finished;
+        finished_cv.notify_one();
+    };
+
+    auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<size_t>(threads));
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker, static_cast<size_t>(i));
+    {
+        std::unique_lock lock(mutex);
+        const double total = static_cast<double>(region.pixels());
+        while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
+                                     [&] { return finished == threads; })) {
+            if (options.on_progress) options.on_progress(static_cast<double>(pixels_done) / total);
+        }
+    }
+    for (std::thread& t : pool) t.join();
+    result.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.on_progress) options.on_progress(1.0);
+    for (const RayCounts& c : counts) result.counts += c;
+    result.cancelled = options.cancel && options.cancel->load() &&
+                       pixels_done.load() < region.pixels();
+    return result;
+}
+
+}  // namespace strahl

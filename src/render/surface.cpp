@@ -1,0 +1,18 @@
+// Turning a Hit into a SurfacePoint.
+#include "render/surface.h"
+
+namespace strahl {
+
+SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
+    const Primitive& prim = scene.primitives[static_cast<size_t>(hit.prim)];
+    SurfacePoint sp;
+    sp.prim = hit.prim;
+    sp.material = prim.material;
+    surface_at(prim.shape, ray.at(hit.t), hit.part, sp.point, sp.normal);
+    // RTIOW's set_face_normal: settle inside/outside once, here, for shading and refraction.
+    sp.front_face = glm::dot(ray.dir, sp.normal) < 0.0;
+    sp.facing = sp.front_face ? sp.normal : -sp.normal;
+    return sp;
+}
+
+}  // namespace strahl

@@ -1,0 +1,22 @@
+// The shading record, computed once for the winning hit: where, which way the surface faces,
+// which material. The nearest-hit search itself carries only the cheap Hit.
+#pragma once
+
+#include "core/ray.h"
+#include "geometry/hit.h"
+#include "scene/scene.h"
+
+namespace strahl {
+
+struct SurfacePoint {
+    Vec3 point{0.0};   ///< on the surface (re-projected, so its error is relative to |point|)
+    Vec3 normal{0.0};  ///< outward unit normal of the solid
+    Vec3 facing{0.0};  ///< the normal turned to face the incoming ray
+    bool front_face = true;  ///< the ray arrived from outside (against the outward normal)
+    int prim = -1;
+    int material = 0;
+};
+
+SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit);
+
+}  // namespace strahl

@@ -1,0 +1,46 @@
+# Tests, all through CTest. Catch2 test cases become CTest entries via catch_discover_tests.
+# strahl_tests holds everything that needs no image library (fast to start); strahl_image_tests
+# links OpenImageIO for golden images; the CLI tests run the strahl executable.
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+add_library(strahl_test_main OBJECT main.cpp)
+target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
+
+add_executable(strahl_tests
+    test_camera.cpp
+    test_cylinder.cpp
+    test_diagnostics.cpp
+    test_determinism.cpp
+    test_lexer.cpp
+    test_optics.cpp
+    test_parser.cpp
+    test_plane.cpp
+    test_reintersect.cpp
+    test_sampling.cpp
+    test_scene_builder.cpp
+    test_shading.cpp
+    test_sphere.cpp
+)
+target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)
+target_compile_definitions(strahl_tests PRIVATE
+    STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    STRAHL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+catch_discover_tests(strahl_tests TEST_PREFIX "core: ")
+
+# Golden images and image files: these link OpenImageIO (each process loads ~270 libraries).
+add_executable(strahl_image_tests
+    test_golden_images.cpp
+    test_image_io.cpp
+)
+target_link_libraries(strahl_image_tests PRIVATE strahl_core strahl_io OpenImageIO::OpenImageIO
+    strahl_test_main strahl_options)
+target_compile_definitions(strahl_image_tests PRIVATE STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+catch_discover_tests(strahl_image_tests TEST_PREFIX "image: ")
+
+# The command line, by running the strahl executable as a user would.
+add_executable(strahl_cli_tests test_cli.cpp)
+target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main strahl_options)
+target_compile_definitions(strahl_cli_tests PRIVATE STRAHL_EXECUTABLE="$<TARGET_FILE:strahl>")
+add_dependencies(strahl_cli_tests strahl)
+catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")

@@ -1,0 +1,217 @@
+// The strahl command line as a user meets it: help and version, exit codes (0 success,
+// 1 runtime failure, 2 bad input), no output file on bad input, the summary line, and a render
+// split into regions and joined with oiiotool equal to the full render.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kStrahl = STRAHL_EXECUTABLE;
+
+struct Result {
+    int code = -1;
+    std::string out, err;
+};
+
+struct Sandbox {
+    fs::path dir;
+    Sandbox() {
+        static int counter = 0;
+        dir = fs::temp_directory_path() /
+              ("strahl-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+        fs::create_directories(dir);
+    }
+    ~Sandbox() { fs::remove_all(dir); }
+
+    fs::path write(const std::string& name, const std::string& text) const {
+        fs::path p = dir / name;
+        std::ofstream(p) << text;
+        return p;
+    }
+    /// Runs a shell command line inside the sandbox folder, capturing both streams.
+    Result run(const std::string& command) const {
+        std::string line = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
+        int status = std::system(line.c_str());
+        Result r;
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        r.out = read("stdout.txt");
+        r.err = read("stderr.txt");
+        fs::remove(dir / "stdout.txt");
+        fs::remove(dir / "stderr.txt");
+        return r;
+    }
+    std::string read(const std::string& name) const {
+        std::ifstream in(dir / name, std::ios::binary);
+        std::stringstream ss;
+        ss << in.rdbuf();
+        return ss.str();
+    }
+    bool exists(const std::string& name) const { return fs::exists(dir / name); }
+    size_t file_count() const {
+        return static_cast<size_t>(
+            std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+    }
+};
+
+const char* kSmallScene = R"(
+image { width 40 height 30 samples 1 background 0.2 0.3 0.5 }
+perspective { eye 0 1 -4  look_at 0 0.5 0  fov 50 }
+point_light { position 3 5 -3 }
+material "mirror" { color 0.9 0.9 0.9 reflect 0.8 diffuse 0.1 }
+material "glass" { color 1 1 1 diffuse 0 transparency 0.9 ior 1.5 }
+plane { point 0 0 0 normal 0 1 0 material { checker { even 1 1 1 odd 0.1 0.1 0.1 size 0.5 } } }
+sphere { center -0.6 0.5 0 radius 0.5 material "mirror" }
+sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
+)";
+
+std::string strahl(const std::string& args) { return "'" + kStrahl + "' " + args; }
+
+}  // namespace
+
+TEST_CASE("--version and --help", "[cli]") {
+    Sandbox box;
+    Result v = box.run(strahl("--version"));
+    CHECK(v.code == 0);
+    CHECK(v.out.rfind("strahl ", 0) == 0);
+    Result h = box.run(strahl("--help"));
+    CHECK(h.code == 0);
+    CHECK(h.out.find("render") != std::string::npos);
+    Result rh = box.run(strahl("render --help"));
+    CHECK(rh.code == 0);
+    for (const char* flag : {"--output", "--width", "--height", "--spp", "--max-depth",
+                             "--threads", "--quiet", "--stats", "--region"})
+        CHECK(rh.out.find(flag) != std::string::npos);
+}
+
+TEST_CASE("no command, an unknown command or a bad flag is exit 2", "[cli]") {
+    Sandbox box;
+    CHECK(box.run(strahl("")).code == 2);
+    CHECK(box.run(strahl("paint x.scene")).code == 2);
+    box.write("s.scene", kSmallScene);
+    CHECK(box.run(strahl("render s.scene --width 0")).code == 2);
+    CHECK(box.run(strahl("render s.scene --spp many")).code == 2);
+    CHECK(box.run(strahl("render s.scene --region 0 0 10")).code == 2);
+    CHECK(box.file_count() == 1);  // only the scene: nothing was written
+}
+
+TEST_CASE("a render writes the image and one summary line", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result r = box.run(strahl("render small.scene"));
+    REQUIRE(r.code == 0);
+    CHECK(box.exists("small.png"));  // default output: the scene's name, in the current folder
+    CHECK(r.out.find("40x30, 1 spp") != std::string::npos);
+    CHECK(r.out.find("camera") != std::string::npos);
+    CHECK(r.out.find("shadow") != std::string::npos);
+    CHECK(r.out.find("reflection") != std::string::npos);
+    CHECK(r.out.find("refraction") != std::string::npos);
+    CHECK(r.out.find("Mrays/s") != std::string::npos);
+    CHECK(r.out.find("wrote small.png") != std::string::npos);
+    CHECK(r.err.empty());  // stderr is not a terminal here: no progress bar
+}
+
+TEST_CASE("--quiet prints nothing, --stats prints the counts in full", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result q = box.run(strahl("render small.scene -o q.png --quiet"));
+    CHECK(q.code == 0);
+    CHECK(q.out.empty());
+    CHECK(q.err.empty());
+    Result s = box.run(strahl("render small.scene -o s.png --stats"));
+    CHECK(s.code == 0);
+    CHECK(s.out.find("camera            1200") != std::string::npos);  // 40 x 30 x 1 spp
+    CHECK(s.out.find("total") != std::string::npos);
+}
+
+TEST_CASE("flags override the scene's settings", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result r = box.run(strahl("render small.scene -o o.png --width 20 --height 10 --spp 4 "
+                              "--max-depth 1 --stats"));
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("20x10, 4 spp") != std::string::npos);
+    CHECK(r.out.find("camera             800") != std::string::npos);
+    CHECK(r.out.find("reflection           0") != std::string::npos);  // depth 1: none
+}
+
+TEST_CASE("a bad scene is exit 2 with file:line:col, and no file is created or touched", "[cli]") {
+    Sandbox box;
+    box.write("bad.scene", "perspective { eye 0 0 -1 look_at 0 0 0 }\nsphere { radius -1 }\n");
+    Result r = box.run(strahl("render bad.scene -o out.png"));
+    CHECK(r.code == 2);
+    CHECK(r.err.rfind("bad.scene:2:", 0) == 0);
+    CHECK(r.err.find(": error: ") != std::string::npos);
+    CHECK_FALSE(box.exists("out.png"));
+    // An existing output keeps its bytes.
+    box.write("out.png", "precious");
+    CHECK(box.run(strahl("render bad.scene -o out.png")).code == 2);
+    CHECK(box.read("out.png") == "precious");
+}
+
+TEST_CASE("a missing scene or an unknown image format is exit 2", "[cli]") {
+    Sandbox box;
+    Result missing = box.run(strahl("render nowhere.scene"));
+    CHECK(missing.code == 2);
+    CHECK(missing.err.find("nowhere.scene") != std::string::npos);
+    box.write("small.scene", kSmallScene);
+    Result format = box.run(strahl("render small.scene -o picture.xyz"));
+    CHECK(format.code == 2);
+    CHECK(format.err.find("unknown image format") != std::string::npos);
+    CHECK_FALSE(box.exists("picture.xyz"));
+}
+
+TEST_CASE("an output that cannot be written is exit 1", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result r = box.run(strahl("render small.scene -o no/such/folder/x.png"));
+    CHECK(r.code == 1);
+    CHECK(r.err.find("cannot write") != std::string::npos);
+}
+
+TEST_CASE("a region outside the image is exit 2", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result r = box.run(strahl("render small.scene -o r.png --region 0 0 41 30"));
+    CHECK(r.code == 2);
+    CHECK(r.err.find("--region") != std::string::npos);
+    CHECK_FALSE(box.exists("r.png"));
+}
+
+TEST_CASE("the same bytes for any thread count", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    REQUIRE(box.run(strahl("render small.scene -o t1.png --threads 1 --spp 4 -q")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o t2.png --threads 2 --spp 4 -q")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o t7.png --threads 7 --spp 4 -q")).code == 0);
+    CHECK(box.read("t1.png") == box.read("t2.png"));
+    CHECK(box.read("t1.png") == box.read("t7.png"));
+}
+
+TEST_CASE("regions rendered apart and joined with oiiotool equal the full image", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    REQUIRE(box.run(strahl("render small.scene -o full.png -q")).code == 0);
+    // Four uneven pieces, as a scheduler might hand them out.
+    REQUIRE(box.run(strahl("render small.scene -o a.exr -q --region 0 0 25 13")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o b.exr -q --region 25 0 40 13")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o c.exr -q --region 0 13 17 30")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o d.exr -q --region 17 13 40 30")).code == 0);
+    REQUIRE(box.run(strahl("render small.scene -o full.exr -q")).code == 0);
+    Result join = box.run(
+        "oiiotool --create 40x30 3 a.exr --paste:mergeroi=1 auto b.exr --paste:mergeroi=1 auto "
+        "c.exr --paste:mergeroi=1 auto d.exr --paste:mergeroi=1 auto -d half -o joined.exr");
+    INFO(join.err);
+    REQUIRE(join.code == 0);
+    Result diff = box.run("idiff -fail 0 -warn 0 full.exr joined.exr");
+    INFO(diff.out);
+    CHECK(diff.code == 0);
+}

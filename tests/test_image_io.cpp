@@ -1,0 +1,126 @@
+// Image files: every output format round-trips, 8-bit formats carry the sRGB curve, float
+// formats stay linear, region images keep their place, and writing never leaves half a file.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/diag.h"
+#include "io/image_io.h"
+
+namespace fs = std::filesystem;
+using namespace strahl;
+
+namespace {
+
+constexpr float kLinearTolerance = 1e-3f;  // EXR stores half floats (11-bit mantissa)
+constexpr float kByteTolerance = 0.6f / 255.0f;
+
+struct TempDir {
+    fs::path path;
+    TempDir() {
+        path = fs::temp_directory_path() / ("strahl-io-test-" + std::to_string(::getpid()));
+        fs::create_directories(path);
+    }
+    ~TempDir() { fs::remove_all(path); }
+};
+
+Image gradient(int w, int h) {
+    Image img(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            img.set(x, y, Color{x / double(w - 1), y / double(h - 1), 0.25});
+    return img;
+}
+
+size_t files_in(const fs::path& dir) {
+    return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+}
+
+}  // namespace
+
+TEST_CASE("the sRGB encoding of 8-bit output", "[io]") {
+    CHECK(encode_srgb8(0.0f) == 0);
+    CHECK(encode_srgb8(1.0f) == 255);
+    CHECK(encode_srgb8(0.5f) == 188);  // sRGB(0.5) = 0.7354
+    CHECK(encode_srgb8(0.0031308f) == 10);
+    CHECK(encode_srgb8(-1.0f) == 0);   // clamped
+    CHECK(encode_srgb8(7.0f) == 255);  // clamped
+}
+
+TEST_CASE("every output format round-trips", "[io]") {
+    TempDir dir;
+    Image img = gradient(17, 9);
+    for (std::string ext : {"png", "tif", "ppm", "bmp", "tga", "exr", "hdr", "jpg"}) {
+        INFO(ext);
+        fs::path file = dir.path / ("image." + ext);
+        write_image(file.string(), img);
+        Image back = read_image(file.string());
+        REQUIRE(back.width == img.width);
+        REQUIRE(back.height == img.height);
+        // JPEG is lossy and HDR (RGBE) keeps 8 bits of mantissa; the rest are exact or half.
+        float tol = ext == "jpg" ? 0.05f : ext == "hdr" ? 0.01f : ext == "exr" ? kLinearTolerance : 0;
+        for (size_t i = 0; i < img.rgb.size(); ++i) {
+            float expected = img.rgb[i];
+            if (ext != "exr" && ext != "hdr" && ext != "jpg") {
+                // 8-bit: what comes back is the decoded byte; compare in byte space.
+                float got = static_cast<float>(encode_srgb8(back.rgb[i]));
+                CHECK(std::abs(got - encode_srgb8(expected)) <= 0.0f + 0.5f);
+            } else {
+                CHECK(std::abs(back.rgb[i] - expected) <= tol + kByteTolerance);
+            }
+        }
+    }
+}
+
+TEST_CASE("EXR keeps values above one, 8-bit formats clamp them", "[io]") {
+    TempDir dir;
+    Image img(2, 1);
+    img.set(0, 0, Color{4.0, 0.5, 0.0});
+    img.set(1, 0, Color{0.1, 0.2, 0.3});
+    write_image((dir.path / "hdr.exr").string(), img);
+    write_image((dir.path / "ldr.png").string(), img);
+    CHECK(read_image((dir.path / "hdr.exr").string()).get(0, 0).r == Approx(4.0).epsilon(1e-3));
+    CHECK(read_image((dir.path / "ldr.png").string()).get(0, 0).r == Approx(1.0));
+}
+
+TEST_CASE("a region image records its place in the full frame", "[io]") {
+    TempDir dir;
+    Image img = gradient(8, 4);
+    img.x_origin = 16;
+    img.y_origin = 8;
+    img.full_width = 64;
+    img.full_height = 48;
+    for (std::string ext : {"exr", "tif"}) {
+        INFO(ext);
+        write_image((dir.path / ("region." + ext)).string(), img);
+        Image read = read_image((dir.path / ("region." + ext)).string());
+        CHECK(read.x_origin == 16);
+        CHECK(read.y_origin == 8);
+        CHECK(read.full_width == 64);
+        CHECK(read.full_height == 48);
+    }
+}
+
+TEST_CASE("an unknown extension is bad input, found before any work", "[io]") {
+    CHECK_THROWS_AS(check_output_path("out.xyz"), InputError);
+    CHECK_THROWS_AS(check_output_path("out"), InputError);
+    CHECK_NOTHROW(check_output_path("dir/out.PNG"));
+    CHECK_NOTHROW(check_output_path("out.exr"));
+}
+
+TEST_CASE("a failed write leaves no file and keeps the old one", "[io]") {
+    TempDir dir;
+    Image img = gradient(4, 4);
+    // Into a folder that does not exist: nothing may appear anywhere.
+    CHECK_THROWS_AS(write_image((dir.path / "missing" / "x.png").string(), img), RuntimeFailure);
+    CHECK(files_in(dir.path) == 0);
+    // A successful write replaces the old file and leaves no temporary file behind.
+    fs::path file = dir.path / "keep.png";
+    {
+        std::ofstream(file) << "old";
+    }
+    write_image(file.string(), img);
+    CHECK(files_in(dir.path) == 1);
+    CHECK(read_image(file.string()).width == 4);
+}

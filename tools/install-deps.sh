@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package strahl's build, tests and tools need: the one list, kept here.
+# Idempotent; run as root (or through sudo). Usage: tools/install-deps.sh
+set -euo pipefail
+
+packages=(
+    # build
+    build-essential cmake ninja-build pkg-config git clang-format
+    # libraries
+    libglm-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+    libtinyobjloader-dev libglfw3-dev libgl-dev
+    # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), a virtual display
+    catch2 openimageio-tools xvfb xauth libgl1-mesa-dri libglx-mesa0
+    # tools/: benchmarks and plots, the reference renderer, fuzzing
+    libbenchmark-dev povray python3 python3-matplotlib time clang libclang-rt-14-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]} == 0)); then
+    echo "install-deps: all ${#packages[@]} packages already installed"
+    exit 0
+fi
+
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -q
+$sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
