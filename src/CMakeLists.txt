@@ -7,11 +7,13 @@ add_library(strahl_core STATIC
     geometry/plane.cpp
     geometry/shape.cpp
     geometry/sphere.cpp
+    scene/block_reader.cpp
     scene/builder.cpp
     scene/lexer.cpp
     scene/load.cpp
     scene/parser.cpp
     scene/scene.cpp
+    scene/schema.cpp
     scene/suggest.cpp
     render/camera.cpp
     render/intersect.cpp

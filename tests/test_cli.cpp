@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -75,9 +76,18 @@ sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
 
 std::string strahl(const std::string& args) { return "'" + kStrahl + "' " + args; }
 
+/// Whether some line of `text` matches `pattern` as a whole.
+bool has_line(const std::string& text, const std::string& pattern) {
+    std::regex re(pattern);
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (std::regex_match(line, re)) return true;
+    return false;
+}
+
 }  // namespace
 
-TEST_CASE("--version and --help", "[cli]") {
+TEST_CASE("version and help", "[cli]") {
     Sandbox box;
     Result v = box.run(strahl("--version"));
     CHECK(v.code == 0);
@@ -119,7 +129,7 @@ TEST_CASE("a render writes the image and one summary line", "[cli]") {
     CHECK(r.err.empty());  // stderr is not a terminal here: no progress bar
 }
 
-TEST_CASE("--quiet prints nothing, --stats prints the counts in full", "[cli]") {
+TEST_CASE("quiet prints nothing, stats prints the counts in full", "[cli]") {
     Sandbox box;
     box.write("small.scene", kSmallScene);
     Result q = box.run(strahl("render small.scene -o q.png --quiet"));
@@ -128,7 +138,7 @@ TEST_CASE("--quiet prints nothing, --stats prints the counts in full", "[cli]") 
     CHECK(q.err.empty());
     Result s = box.run(strahl("render small.scene -o s.png --stats"));
     CHECK(s.code == 0);
-    CHECK(s.out.find("camera            1200") != std::string::npos);  // 40 x 30 x 1 spp
+    CHECK(has_line(s.out, R"(\s+camera\s+1200)"));  // 40 x 30 x 1 spp
     CHECK(s.out.find("total") != std::string::npos);
 }
 
@@ -139,8 +149,8 @@ TEST_CASE("flags override the scene's settings", "[cli]") {
                               "--max-depth 1 --stats"));
     REQUIRE(r.code == 0);
     CHECK(r.out.find("20x10, 4 spp") != std::string::npos);
-    CHECK(r.out.find("camera             800") != std::string::npos);
-    CHECK(r.out.find("reflection           0") != std::string::npos);  // depth 1: none
+    CHECK(has_line(r.out, R"(\s+camera\s+800)"));
+    CHECK(has_line(r.out, R"(\s+reflection\s+0)"));  // depth 1: no reflection rays
 }
 
 TEST_CASE("a bad scene is exit 2 with file:line:col, and no file is created or touched", "[cli]") {
@@ -206,9 +216,8 @@ TEST_CASE("regions rendered apart and joined with oiiotool equal the full image"
     REQUIRE(box.run(strahl("render small.scene -o c.exr -q --region 0 13 17 30")).code == 0);
     REQUIRE(box.run(strahl("render small.scene -o d.exr -q --region 17 13 40 30")).code == 0);
     REQUIRE(box.run(strahl("render small.scene -o full.exr -q")).code == 0);
-    Result join = box.run(
-        "oiiotool --create 40x30 3 a.exr --paste:mergeroi=1 auto b.exr --paste:mergeroi=1 auto "
-        "c.exr --paste:mergeroi=1 auto d.exr --paste:mergeroi=1 auto -d half -o joined.exr");
+    // Each piece is black outside its data window, so the sum of the pieces is the picture.
+    Result join = box.run("oiiotool a.exr b.exr --add c.exr --add d.exr --add -o joined.exr");
     INFO(join.err);
     REQUIRE(join.code == 0);
     Result diff = box.run("idiff -fail 0 -warn 0 full.exr joined.exr");

@@ -14,7 +14,10 @@ using namespace strahl;
 namespace {
 
 constexpr float kLinearTolerance = 1e-3f;  // EXR stores half floats (11-bit mantissa)
-constexpr float kByteTolerance = 0.6f / 255.0f;
+constexpr float kRgbeTolerance = 0.01f;  // RGBE: 8-bit mantissa shared by the three channels
+// Lossy: mean error in levels of 255; a 17x9 image whose colour changes every pixel is the
+// worst case for JPEG's colour subsampling.
+constexpr double kJpegMeanLevels = 10.0;
 
 struct TempDir {
     fs::path path;
@@ -58,18 +61,23 @@ TEST_CASE("every output format round-trips", "[io]") {
         Image back = read_image(file.string());
         REQUIRE(back.width == img.width);
         REQUIRE(back.height == img.height);
-        // JPEG is lossy and HDR (RGBE) keeps 8 bits of mantissa; the rest are exact or half.
-        float tol = ext == "jpg" ? 0.05f : ext == "hdr" ? 0.01f : ext == "exr" ? kLinearTolerance : 0;
+        // 8-bit formats come back as the written byte, decoded: compare in byte space. JPEG is
+        // lossy (and subsamples colour), so it is held to a mean. EXR is half float, HDR (RGBE)
+        // has 8 bits of mantissa.
+        double jpeg_error = 0.0;
         for (size_t i = 0; i < img.rgb.size(); ++i) {
-            float expected = img.rgb[i];
-            if (ext != "exr" && ext != "hdr" && ext != "jpg") {
-                // 8-bit: what comes back is the decoded byte; compare in byte space.
-                float got = static_cast<float>(encode_srgb8(back.rgb[i]));
-                CHECK(std::abs(got - encode_srgb8(expected)) <= 0.0f + 0.5f);
-            } else {
-                CHECK(std::abs(back.rgb[i] - expected) <= tol + kByteTolerance);
-            }
+            float got = encode_srgb8(back.rgb[i]);
+            float want = encode_srgb8(img.rgb[i]);
+            if (ext == "jpg")
+                jpeg_error += std::abs(got - want) / static_cast<double>(img.rgb.size());
+            else if (ext == "exr")
+                CHECK(std::abs(back.rgb[i] - img.rgb[i]) <= kLinearTolerance);
+            else if (ext == "hdr")
+                CHECK(std::abs(back.rgb[i] - img.rgb[i]) <= kRgbeTolerance);
+            else
+                CHECK(got == want);
         }
+        CHECK(jpeg_error <= kJpegMeanLevels);
     }
 }
 

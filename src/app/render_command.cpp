@@ -33,7 +33,7 @@ std::string default_output(const std::string& scene) {
 
 /// "12.3 M" style counts for the one-line summary.
 std::string short_count(std::uint64_t n) {
-    if (n >= 10'000'000) return fmt::format("{:.1f} M", static_cast<double>(n) / 1e6);
+    if (n >= 1'000'000) return fmt::format("{:.2f} M", static_cast<double>(n) / 1e6);
     if (n >= 10'000) return fmt::format("{:.1f} k", static_cast<double>(n) / 1e3);
     return std::to_string(n);
 }

@@ -54,8 +54,8 @@ float linear_from_srgb(float v) {
 /// The temporary name sits beside the target (so rename() cannot cross file systems) and
 /// keeps its extension (OpenImageIO picks the format by it).
 fs::path temporary_path(const fs::path& target) {
-    std::string name = "." + target.stem().string() + ".strahl-tmp-" +
-                       std::to_string(static_cast<long>(getpid())) + target.extension().string();
+    std::string name = fmt::format(".{}.strahl-tmp-{}{}", target.stem().string(),
+                                   static_cast<long>(getpid()), target.extension().string());
     return target.parent_path() / name;
 }
 
@@ -95,6 +95,8 @@ void write_image(const std::string& path, const Image& image) {
     spec.attribute("oiio:ColorSpace", format->linear ? "Linear" : "sRGB");
     spec.attribute("Software", "strahl");
     if (format->extension == "exr") spec.set_format(OIIO::TypeDesc::HALF);
+    if (format->extension == "jpg" || format->extension == "jpeg")
+        spec.attribute("Compression", "jpeg:95");
 
     std::vector<unsigned char> bytes;
     const void* pixels = image.rgb.data();

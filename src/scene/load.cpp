@@ -1,0 +1,87 @@
+// File reading and reader dispatch for scenes; the only part of src/scene that touches the disk.
+#include "scene/load.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <system_error>
+
+#include "scene/builder.h"
+#include "scene/parser.h"
+
+namespace strahl {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSupported = ".scene";
+
+/// The whole file, or nothing with `reason` set to the system's explanation.
+std::optional<std::string> read_file(const std::string& path, std::string& reason) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) {
+        reason = std::make_error_code(std::errc::is_a_directory).message();
+        return std::nullopt;
+    }
+    errno = 0;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    if (!f) {
+        reason = std::generic_category().message(errno != 0 ? errno : ENOENT);
+        return std::nullopt;
+    }
+    std::string text;
+    char buf[1 << 16];
+    size_t n = 0;
+    while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) text.append(buf, n);
+    if (std::ferror(f.get())) {
+        reason = std::generic_category().message(errno != 0 ? errno : EIO);
+        return std::nullopt;
+    }
+    return text;
+}
+
+/// Only ".scene" for now; NFF will be the second reader.
+void check_extension(const std::string& path, bool allow_none) {
+    std::string ext = fs::path(path).extension().string();
+    if (ext == ".scene" || (allow_none && ext.empty())) return;
+    std::string what =
+        ext.empty() ? "has no extension" : "has the unsupported extension '" + ext + "'";
+    throw InputError(SourceLoc{path, 0, 0},
+                     "scene file '" + path + "' " + what + " (supported: " + kSupported + ")");
+}
+
+syntax::File read_include(const std::string& path, const SourceLoc& include_loc) {
+    std::string reason;
+    std::optional<std::string> text = read_file(path, reason);
+    if (!text) {
+        throw InputError(include_loc, "cannot open included file '" + path + "': " + reason);
+    }
+    return parse_text(*text, path);
+}
+
+Scene build(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
+    return build_scene(parse_text(text, name), read_include, warnings);
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, std::vector<std::string>* warnings) {
+    check_extension(path, false);
+    std::string reason;
+    std::optional<std::string> text = read_file(path, reason);
+    if (!text) {
+        throw InputError(SourceLoc{path, 0, 0}, "cannot open scene file '" + path + "': " + reason);
+    }
+    return build(*text, path, warnings);
+}
+
+Scene load_scene_from_string(std::string_view text, const std::string& name,
+                             std::vector<std::string>* warnings) {
+    check_extension(name, true);
+    return build(text, name, warnings);
+}
+
+}  // namespace strahl

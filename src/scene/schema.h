@@ -1,0 +1,58 @@
+// The statements of the .scene format and the parameters each block accepts: the one table the
+// builder checks blocks against. docs/scene-format.md documents the same table for people.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace strahl {
+
+/// What a parameter takes after its name.
+enum class Expect : std::uint8_t {
+    number,        ///< one number
+    whole_number,  ///< one number without a fraction (image sizes, counts)
+    vec3,          ///< three numbers: x y z
+    rgb,           ///< three numbers: r g b
+    string,        ///< one string
+    flag,          ///< nothing: `open`
+    block,         ///< a nested block: `checker { ... }`
+    material,      ///< a material name (string) or an inline `material { ... }` block
+};
+
+struct ParamSpec {
+    std::string_view name;
+    Expect expect = Expect::number;
+    bool required = false;
+};
+
+/// The parameters of one kind of block (sphere, material, checker, ...).
+struct Schema {
+    std::string_view name;
+    std::vector<ParamSpec> params;
+
+    const ParamSpec* find(std::string_view param) const;
+    std::vector<std::string_view> names() const;
+};
+
+/// The schema of a block kind; every name the builder asks for exists (std::logic_error if not).
+const Schema& schema(std::string_view block);
+
+/// Every top-level keyword: the block statements and `include`.
+std::span<const std::string_view> statement_names();
+bool is_statement(std::string_view name);
+
+/// Whether some block of the format has a parameter of this name.
+bool is_parameter_anywhere(std::string_view name);
+
+/// For keywords of features that are planned but not there yet (CSG, transforms, cones,
+/// meshes), a note to add to the "unknown statement" error.
+std::optional<std::string> planned_note(std::string_view name);
+
+/// How an expectation reads in messages: "a number", "3 numbers (x y z)", ...
+std::string expects_phrase(Expect expect);
+
+}  // namespace strahl
