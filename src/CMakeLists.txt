@@ -2,15 +2,20 @@
 # strahl_io (image files through OpenImageIO), and the strahl executable.
 
 add_library(strahl_core STATIC
+    accel/bvh.cpp
     core/diag.cpp
+    geometry/cone.cpp
     geometry/cylinder.cpp
     geometry/plane.cpp
+    geometry/polygon.cpp
     geometry/shape.cpp
     geometry/sphere.cpp
+    geometry/triangle.cpp
     scene/block_reader.cpp
     scene/builder.cpp
     scene/lexer.cpp
     scene/load.cpp
+    scene/nff_reader.cpp
     scene/parser.cpp
     scene/scene.cpp
     scene/schema.cpp

@@ -74,7 +74,9 @@ sphere { center -0.6 0.5 0 radius 0.5 material "mirror" }
 sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
 )";
 
-std::string strahl(const std::string& args) { return "'" + kStrahl + "' " + args; }
+std::string strahl(const std::string& args) {
+    return "'" + kStrahl + "' " + args;
+}
 
 /// Whether some line of `text` matches `pattern` as a whole.
 bool has_line(const std::string& text, const std::string& pattern) {
@@ -97,8 +99,8 @@ TEST_CASE("version and help", "[cli]") {
     CHECK(h.out.find("render") != std::string::npos);
     Result rh = box.run(strahl("render --help"));
     CHECK(rh.code == 0);
-    for (const char* flag : {"--output", "--width", "--height", "--spp", "--max-depth",
-                             "--threads", "--quiet", "--stats", "--region"})
+    for (const char* flag : {"--output", "--width", "--height", "--spp", "--max-depth", "--threads",
+                             "--quiet", "--stats", "--region"})
         CHECK(rh.out.find(flag) != std::string::npos);
 }
 
@@ -145,8 +147,9 @@ TEST_CASE("quiet prints nothing, stats prints the counts in full", "[cli]") {
 TEST_CASE("flags override the scene's settings", "[cli]") {
     Sandbox box;
     box.write("small.scene", kSmallScene);
-    Result r = box.run(strahl("render small.scene -o o.png --width 20 --height 10 --spp 4 "
-                              "--max-depth 1 --stats"));
+    Result r =
+        box.run(strahl("render small.scene -o o.png --width 20 --height 10 --spp 4 "
+                       "--max-depth 1 --stats"));
     REQUIRE(r.code == 0);
     CHECK(r.out.find("20x10, 4 spp") != std::string::npos);
     CHECK(has_line(r.out, R"(\s+camera\s+800)"));

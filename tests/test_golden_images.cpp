@@ -92,13 +92,27 @@ TEST_CASE("every scene in scenes/ has a golden image test", "[golden]") {
     }
 }
 
-TEST_CASE("golden image: whitted", "[golden]") { check_golden("whitted"); }
-TEST_CASE("golden image: cylinders", "[golden]") { check_golden("cylinders"); }
-TEST_CASE("golden image: orthographic", "[golden]") { check_golden("orthographic"); }
-TEST_CASE("golden image: exercise16", "[golden]") { check_golden("exercise16"); }
-TEST_CASE("golden image: showcase", "[golden]") { check_golden("showcase"); }
-TEST_CASE("golden image: shadows", "[golden]") { check_golden("shadows"); }
-TEST_CASE("golden image: refraction", "[golden]") { check_golden("refraction"); }
+TEST_CASE("golden image: whitted", "[golden]") {
+    check_golden("whitted");
+}
+TEST_CASE("golden image: cylinders", "[golden]") {
+    check_golden("cylinders");
+}
+TEST_CASE("golden image: orthographic", "[golden]") {
+    check_golden("orthographic");
+}
+TEST_CASE("golden image: exercise16", "[golden]") {
+    check_golden("exercise16");
+}
+TEST_CASE("golden image: showcase", "[golden]") {
+    check_golden("showcase");
+}
+TEST_CASE("golden image: shadows", "[golden]") {
+    check_golden("shadows");
+}
+TEST_CASE("golden image: refraction", "[golden]") {
+    check_golden("refraction");
+}
 
 TEST_CASE("a broken render is caught by the golden comparison", "[golden]") {
     // The comparison itself must be able to fail: darken the whitted render and compare.

@@ -14,7 +14,7 @@ using namespace strahl;
 namespace {
 
 constexpr float kLinearTolerance = 1e-3f;  // EXR stores half floats (11-bit mantissa)
-constexpr float kRgbeTolerance = 0.01f;  // RGBE: 8-bit mantissa shared by the three channels
+constexpr float kRgbeTolerance = 0.01f;    // RGBE: 8-bit mantissa shared by the three channels
 // Lossy: mean error in levels of 255; a 17x9 image whose colour changes every pixel is the
 // worst case for JPEG's colour subsampling.
 constexpr double kJpegMeanLevels = 10.0;
@@ -37,7 +37,8 @@ Image gradient(int w, int h) {
 }
 
 size_t files_in(const fs::path& dir) {
-    return static_cast<size_t>(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+    return static_cast<size_t>(
+        std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
 }
 
 }  // namespace
@@ -125,9 +126,7 @@ TEST_CASE("a failed write leaves no file and keeps the old one", "[io]") {
     CHECK(files_in(dir.path) == 0);
     // A successful write replaces the old file and leaves no temporary file behind.
     fs::path file = dir.path / "keep.png";
-    {
-        std::ofstream(file) << "old";
-    }
+    { std::ofstream(file) << "old"; }
     write_image(file.string(), img);
     CHECK(files_in(dir.path) == 1);
     CHECK(read_image(file.string()).width == 4);

@@ -1,8 +1,8 @@
 // The strahl executable: parses the command line and runs one subcommand. The only place that
 // turns errors into messages and exit codes: 0 success, 1 runtime failure, 2 bad input.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <new>
 

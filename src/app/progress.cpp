@@ -16,9 +16,13 @@ constexpr int kBarWidth = 30;
 ProgressBar::ProgressBar(std::string label, bool enabled)
     : label_(std::move(label)), enabled_(enabled), start_(std::chrono::steady_clock::now()) {}
 
-ProgressBar::~ProgressBar() { finish(); }
+ProgressBar::~ProgressBar() {
+    finish();
+}
 
-bool ProgressBar::stderr_is_terminal() { return isatty(STDERR_FILENO) == 1; }
+bool ProgressBar::stderr_is_terminal() {
+    return isatty(STDERR_FILENO) == 1;
+}
 
 void ProgressBar::update(double fraction) {
     if (!enabled_) return;

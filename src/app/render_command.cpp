@@ -83,22 +83,25 @@ int run_render(const RenderArgs& args) {
 
     if (args.quiet) return 0;
     const RayCounts& c = result.counts;
-    double rays_per_second = result.seconds > 0 ? static_cast<double>(c.total()) / result.seconds : 0;
-    fmt::print("{}x{}{}, {} spp, {:.3f} s on {} threads; rays: {} camera, {} shadow, {} reflection, "
-               "{} refraction; {:.2f} Mrays/s\n",
-               result.image.width, result.image.height,
-               options.region.pixels() > 0 ? fmt::format(" (region of {}x{})", image.width, image.height)
-                                           : "",
-               image.samples, result.seconds, result.threads, short_count(c.camera),
-               short_count(c.shadow), short_count(c.reflection), short_count(c.refraction),
-               rays_per_second / 1e6);
+    double rays_per_second =
+        result.seconds > 0 ? static_cast<double>(c.total()) / result.seconds : 0;
+    fmt::print(
+        "{}x{}{}, {} spp, {:.3f} s on {} threads; rays: {} camera, {} shadow, {} reflection, "
+        "{} refraction; {:.2f} Mrays/s\n",
+        result.image.width, result.image.height,
+        options.region.pixels() > 0 ? fmt::format(" (region of {}x{})", image.width, image.height)
+                                    : "",
+        image.samples, result.seconds, result.threads, short_count(c.camera), short_count(c.shadow),
+        short_count(c.reflection), short_count(c.refraction), rays_per_second / 1e6);
     if (args.stats) {
-        fmt::print("rays\n  camera      {:>14}\n  shadow      {:>14}\n  reflection  {:>14}\n"
-                   "  refraction  {:>14}\n  total       {:>14}\n",
-                   c.camera, c.shadow, c.reflection, c.refraction, c.total());
-        fmt::print("time\n  load        {:>10.3f} s\n  render      {:>10.3f} s\n  write       "
-                   "{:>10.3f} s\n",
-                   load_seconds, result.seconds, write_seconds);
+        fmt::print(
+            "rays\n  camera      {:>14}\n  shadow      {:>14}\n  reflection  {:>14}\n"
+            "  refraction  {:>14}\n  total       {:>14}\n",
+            c.camera, c.shadow, c.reflection, c.refraction, c.total());
+        fmt::print(
+            "time\n  load        {:>10.3f} s\n  render      {:>10.3f} s\n  write       "
+            "{:>10.3f} s\n",
+            load_seconds, result.seconds, write_seconds);
         fmt::print("scene\n  primitives  {:>14}\n  lights      {:>14}\n  materials   {:>14}\n",
                    scene.primitives.size(), scene.lights.size(), scene.materials.size() - 1);
     }
@@ -121,7 +124,7 @@ std::function<int()> add_render_command(CLI::App& app) {
         ->check(CLI::Range(1, limits::kMaxImageSide));
     cmd->add_option("--spp", args->spp,
                     "Samples per pixel: a square (1, 4, 9, 16, ...) is a stratified k x k grid; "
-                    "any other count uses the R2 low-discrepancy pattern")
+                    "any other count a golden-ratio (Fibonacci) lattice")
         ->check(CLI::Range(1, limits::kMaxSamples));
     cmd->add_option("--max-depth", args->max_depth,
                     "Maximum ray depth, the camera ray counting as 1 (default 5)")

@@ -22,6 +22,8 @@ inline bool is_finite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-inline double radians(double degrees) { return degrees * (kPi / 180.0); }
+inline double radians(double degrees) {
+    return degrees * (kPi / 180.0);
+}
 
 }  // namespace strahl

@@ -160,8 +160,8 @@ void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& 
     if (len > 0.0) {
         normal = radial / len;
     } else {  // on the axis: only a degenerate cylinder gets here; pick any perpendicular
-        normal = glm::normalize(glm::cross(c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0}
-                                                                           : Vec3{0, 1, 0}));
+        normal = glm::normalize(
+            glm::cross(c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
     }
     point = c.base + h * c.axis + c.radius * normal;
 }

@@ -48,6 +48,8 @@ void surface_at(const Plane& pl, const Vec3& p, Part, Vec3& point, Vec3& normal)
     point = p - glm::dot(p - pl.point, pl.normal) * pl.normal;
 }
 
-Bounds bounds(const Plane&) { return Bounds::infinite(); }
+Bounds bounds(const Plane&) {
+    return Bounds::infinite();
+}
 
 }  // namespace strahl

@@ -16,16 +16,31 @@ bool is_solid(const Shape& shape) {
     return std::visit(Overloaded{
                           [](const Sphere&) { return true; },
                           [](const Cylinder& c) { return c.kind != CylinderKind::open; },
+                          [](const Cone& c) { return c.capped; },
                           [](const Plane&) { return true; },
+                          [](const Triangle&) { return false; },
+                          [](const Polygon&) { return false; },
                       },
                       shape);
+}
+
+Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal) {
+    if (const auto* tri = std::get_if<Triangle>(&shape); tri && tri->has_normals) {
+        Vec3 n = strahl::shading_normal(*tri, point);
+        // Keep the interpolated normal on the geometric normal's side.
+        return glm::dot(n, normal) < 0.0 ? -n : n;
+    }
+    return normal;
 }
 
 const char* shape_name(const Shape& shape) {
     return std::visit(Overloaded{
                           [](const Sphere&) { return "sphere"; },
                           [](const Cylinder&) { return "cylinder"; },
+                          [](const Cone&) { return "cone"; },
                           [](const Plane&) { return "plane"; },
+                          [](const Triangle&) { return "triangle"; },
+                          [](const Polygon&) { return "polygon"; },
                       },
                       shape);
 }

@@ -4,13 +4,16 @@
 
 #include <variant>
 
+#include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/plane.h"
+#include "geometry/polygon.h"
 #include "geometry/sphere.h"
+#include "geometry/triangle.h"
 
 namespace strahl {
 
-using Shape = std::variant<Sphere, Cylinder, Plane>;
+using Shape = std::variant<Sphere, Cylinder, Cone, Plane, Triangle, Polygon>;
 
 /// Nearest hit with t strictly inside `range` (rendering). Touches are not hits.
 inline std::optional<Hit> first_hit(const Shape& shape, const Ray& ray, Range range) {
@@ -33,7 +36,10 @@ inline Bounds bounds(const Shape& shape) {
 
 /// Whether the shape encloses a volume (a solid with an inside), as opposed to a bare surface.
 bool is_solid(const Shape& shape);
-/// The shape's keyword in the scene format ("sphere", "cylinder", "plane").
+/// The normal to shade with at a surface point: the outward normal, or for a triangle with
+/// vertex normals the interpolated one.
+Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal);
+/// The shape's keyword in the scene format ("sphere", "cylinder", "plane", ...).
 const char* shape_name(const Shape& shape);
 
 }  // namespace strahl

@@ -36,6 +36,8 @@ void surface_at(const Sphere& s, const Vec3& p, Part, Vec3& point, Vec3& normal)
     point = s.center + s.radius * normal;
 }
 
-Bounds bounds(const Sphere& s) { return {s.center - Vec3{s.radius}, s.center + Vec3{s.radius}}; }
+Bounds bounds(const Sphere& s) {
+    return {s.center - Vec3{s.radius}, s.center + Vec3{s.radius}};
+}
 
 }  // namespace strahl

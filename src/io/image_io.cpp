@@ -26,9 +26,9 @@ struct FormatInfo {
 };
 
 constexpr std::array kFormats{
-    FormatInfo{"png", false}, FormatInfo{"jpg", false}, FormatInfo{"jpeg", false},
+    FormatInfo{"png", false}, FormatInfo{"jpg", false},  FormatInfo{"jpeg", false},
     FormatInfo{"tif", false}, FormatInfo{"tiff", false}, FormatInfo{"ppm", false},
-    FormatInfo{"bmp", false}, FormatInfo{"tga", false}, FormatInfo{"exr", true},
+    FormatInfo{"bmp", false}, FormatInfo{"tga", false},  FormatInfo{"exr", true},
     FormatInfo{"hdr", true},
 };
 

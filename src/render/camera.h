@@ -14,7 +14,7 @@ struct CameraRig {
     Vec3 forward{0.0, 0.0, 1.0};
     Vec3 right{-1.0, 0.0, 0.0};
     Vec3 up{0.0, 1.0, 0.0};
-    double half_width = 1.0;   ///< perspective: tan of half the horizontal angle; ortho: world units
+    double half_width = 1.0;  ///< perspective: tan of half the horizontal angle; ortho: world units
     double half_height = 1.0;
     int width = 1;
     int height = 1;

@@ -8,7 +8,7 @@
 namespace strahl {
 
 struct Image {
-    int width = 0;   ///< pixels in this image
+    int width = 0;  ///< pixels in this image
     int height = 0;
     /// Where this image sits in the full frame (non-zero for a --region render).
     int x_origin = 0;
@@ -19,7 +19,10 @@ struct Image {
 
     Image() = default;
     Image(int w, int h)
-        : width(w), height(h), full_width(w), full_height(h),
+        : width(w),
+          height(h),
+          full_width(w),
+          full_height(h),
           rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f) {}
 
     size_t index(int x, int y) const {

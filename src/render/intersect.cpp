@@ -1,48 +1,83 @@
-// The scene-level queries as loops over the primitives.
+// The scene-level queries, over the BVH or as loops over the primitives.
 #include "render/intersect.h"
 
 #include <algorithm>
 
+#include "accel/bvh_traversal.h"
+
 namespace strahl {
 
-std::optional<Hit> closest_hit(const Scene& scene, const Ray& ray, Range range) {
+namespace {
+
+/// Calls `fn(index)` for every primitive that may meet the ray within `range`: those in the
+/// BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. `fn`
+/// returns false to stop.
+template <class Fn>
+void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range,
+                    Fn&& fn) {
+    if (!bvh) {
+        for (size_t i = 0; i < scene.primitives.size(); ++i)
+            if (!fn(static_cast<std::int32_t>(i))) return;
+        return;
+    }
+    bool go_on = true;
+    traverse(*bvh, ray, range, [&](std::int32_t first, int count) {
+        for (std::int32_t k = first; k < first + count; ++k)
+            if (!fn(bvh->order[static_cast<size_t>(k)])) return go_on = false;
+        return true;
+    });
+    if (!go_on) return;
+    for (std::int32_t i : bvh->unbounded)
+        if (!fn(i)) return;
+}
+
+}  // namespace
+
+std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     std::optional<Hit> best;
-    for (size_t i = 0; i < scene.primitives.size(); ++i) {
-        if (auto hit = first_hit(scene.primitives[i].shape, ray, range)) {
+    for_candidates(scene, bvh, ray, range, [&](std::int32_t i) {
+        // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
+        if (auto hit = first_hit(scene.primitives[static_cast<size_t>(i)].shape, ray, range)) {
             range.hi = hit->t;
             best = *hit;
-            best->prim = static_cast<int>(i);
+            best->prim = i;
         }
-    }
+        return true;
+    });
     return best;
 }
 
-double shadow_transmission(const Scene& scene, const Ray& ray, Range range) {
+double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     double passed = 1.0;
     CrossingList crossings_buffer;
-    for (const Primitive& prim : scene.primitives) {
+    for_candidates(scene, bvh, ray, range, [&](std::int32_t i) {
+        const Primitive& prim = scene.primitives[static_cast<size_t>(i)];
         const Material& m = scene.materials[static_cast<size_t>(prim.material)];
         if (m.transparency <= 0.0) {
-            if (first_hit(prim.shape, ray, range)) return 0.0;
-            continue;
+            if (first_hit(prim.shape, ray, range)) passed = 0.0;
+            return passed > 0.0;
         }
         crossings_buffer.clear();
         crossings(prim.shape, ray, crossings_buffer);
         for (const Crossing& c : crossings_buffer)
             if (c.kind != CrossingKind::touch && range.surrounds(c.t)) passed *= m.transparency;
-    }
+        return true;
+    });
     return passed;
 }
 
-void all_crossings(const Scene& scene, const Ray& line, CrossingList& out) {
+void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
-    for (size_t i = 0; i < scene.primitives.size(); ++i) {
+    for_candidates(scene, bvh, line, Range::universe(), [&](std::int32_t i) {
         size_t first = out.size();
-        crossings(scene.primitives[i].shape, line, out);
-        for (size_t k = first; k < out.size(); ++k) out[k].prim = static_cast<int>(i);
-    }
-    std::stable_sort(out.begin(), out.end(),
-                     [](const Crossing& a, const Crossing& b) { return a.t < b.t; });
+        crossings(scene.primitives[static_cast<size_t>(i)].shape, line, out);
+        for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
+        return true;
+    });
+    // Sort by t, ties by primitive, so the order does not depend on the traversal.
+    std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
+        return a.t < b.t || (a.t == b.t && a.prim < b.prim);
+    });
 }
 
 }  // namespace strahl

@@ -1,10 +1,12 @@
 // Scene-level queries over all primitives: the nearest hit (rendering), the light a shadow ray
-// lets through, and every crossing of a line (volume mode, the ray explainer). A plain loop for
-// now; an acceleration structure answers the same questions and is tested against this loop.
+// lets through, and every crossing of a line (volume mode, the ray explainer). Each runs over
+// the scene's BVH when given one, or else as a plain loop over every primitive: the loop is
+// the reference the BVH is tested against.
 #pragma once
 
 #include <optional>
 
+#include "accel/bvh.h"
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
@@ -12,15 +14,28 @@
 
 namespace strahl {
 
-std::optional<Hit> closest_hit(const Scene& scene, const Ray& ray, Range range);
+/// The nearest hit with t strictly inside `range`. `bvh` may be null (plain loop).
+std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range);
 
 /// The fraction of light that passes along the shadow ray within `range`: 0 behind any opaque
-/// surface; each crossing of a transparent surface multiplies it by that material's
-/// transparency. The product does not depend on the order, so no sorting is needed.
-double shadow_transmission(const Scene& scene, const Ray& ray, Range range);
+/// surface (the walk stops at the first one); each crossing of a transparent surface multiplies
+/// it by that material's transparency. The product does not depend on the order, so no
+/// sorting is needed.
+double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range);
 
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive
 /// order), each tagged with its primitive.
-void all_crossings(const Scene& scene, const Ray& line, CrossingList& out);
+void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out);
+
+// The plain loops, for tests and tiny scenes.
+inline std::optional<Hit> closest_hit(const Scene& scene, const Ray& ray, Range range) {
+    return closest_hit(scene, nullptr, ray, range);
+}
+inline double shadow_transmission(const Scene& scene, const Ray& ray, Range range) {
+    return shadow_transmission(scene, nullptr, ray, range);
+}
+inline void all_crossings(const Scene& scene, const Ray& line, CrossingList& out) {
+    all_crossings(scene, nullptr, line, out);
+}
 
 }  // namespace strahl

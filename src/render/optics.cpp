@@ -7,7 +7,9 @@
 
 namespace strahl {
 
-Vec3 reflect(const Vec3& d, const Vec3& n) { return d - 2.0 * glm::dot(d, n) * n; }
+Vec3 reflect(const Vec3& d, const Vec3& n) {
+    return d - 2.0 * glm::dot(d, n) * n;
+}
 
 std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta) {
     double cos_i = -glm::dot(d, n);
@@ -18,6 +20,9 @@ std::optional<Vec3> refract(const Vec3& d, const Vec3& n, double eta) {
 }
 
 double schlick_reflectance(double cos_incident, double n1, double n2) {
+    // No change of index, no interface: nothing is reflected (Schlick's formula would give a
+    // rim of (1 - cos)^5 here).
+    if (n1 == n2) return 0.0;
     double cos_theta = cos_incident;
     if (n1 > n2) {
         double eta = n1 / n2;
@@ -34,10 +39,11 @@ double schlick_reflectance(double cos_incident, double n1, double n2) {
 Color surface_color(const Material& m, const Vec3& point, const Vec3& normal) {
     if (!m.checker) return m.color;
     const Checker& c = *m.checker;
-    Vec3 q = (point - kCheckerNudge * c.size * normal) / c.size;
-    auto cell = static_cast<long long>(std::floor(q.x)) + static_cast<long long>(std::floor(q.y)) +
-                static_cast<long long>(std::floor(q.z));
-    return (cell & 1) == 0 ? c.even : c.odd;
+    Vec3 q = glm::floor((point - kCheckerNudge * c.size * normal) / c.size);
+    // The parity of each cell index in floating point: no integer conversion can overflow.
+    double odd = std::abs(std::fmod(q.x, 2.0)) + std::abs(std::fmod(q.y, 2.0)) +
+                 std::abs(std::fmod(q.z, 2.0));
+    return std::fmod(odd, 2.0) == 0.0 ? c.even : c.odd;
 }
 
 }  // namespace strahl

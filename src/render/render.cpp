@@ -49,11 +49,13 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     result.image.full_width = settings.width;
     result.image.full_height = settings.height;
 
+    const Bvh bvh = build_bvh(scene.primitives);
+    result.build_seconds = bvh.build_seconds;
     const CameraRig rig = make_camera_rig(scene.camera, settings.width, settings.height);
     const std::vector<Vec2> samples = pixel_samples(settings.samples);
     const std::vector<Tile> tiles = make_tiles(region);
-    const int threads = std::min(resolve_threads(options.threads),
-                                 std::max(1, static_cast<int>(tiles.size())));
+    const int threads =
+        std::min(resolve_threads(options.threads), std::max(1, static_cast<int>(tiles.size())));
     result.threads = threads;
 
     std::atomic<size_t> next_tile{0};
@@ -64,7 +66,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     int finished = 0;
 
     auto worker = [&](size_t id) {
-        TraceContext ctx{scene, counts[id]};
+        TraceContext ctx{scene, counts[id], &bvh};
         const double inv_samples = 1.0 / static_cast<double>(samples.size());
         for (size_t t = next_tile++; t < tiles.size(); t = next_tile++) {
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
@@ -104,8 +106,8 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.on_progress) options.on_progress(1.0);
     for (const RayCounts& c : counts) result.counts += c;
-    result.cancelled = options.cancel && options.cancel->load() &&
-                       pixels_done.load() < region.pixels();
+    result.cancelled =
+        options.cancel && options.cancel->load() && pixels_done.load() < region.pixels();
     return result;
 }
 

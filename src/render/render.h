@@ -34,7 +34,8 @@ struct RenderOptions {
 struct RenderResult {
     Image image;
     RayCounts counts;
-    double seconds = 0.0;  ///< wall time of the pixel loop
+    double build_seconds = 0.0;  ///< building the BVH (SPD reports preprocessing apart)
+    double seconds = 0.0;        ///< wall time of the pixel loop
     int threads = 1;
     bool cancelled = false;
 };

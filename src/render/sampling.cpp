@@ -15,12 +15,14 @@ std::vector<Vec2> pixel_samples(int count) {
             for (int i = 0; i < k; ++i) samples.push_back({(i + 0.5) / k, (j + 0.5) / k});
         return samples;
     }
-    // R2: the generalised golden ratio in two dimensions, the root of x³ = x + 1.
-    const double g = 1.32471795724474602596;
-    const Vec2 alpha{1.0 / g, 1.0 / (g * g)};
-    for (int n = 0; n < count; ++n) {
-        Vec2 p = Vec2{0.5} + alpha * static_cast<double>(n);
-        samples.push_back(p - glm::floor(p));
+    // A golden-ratio (Fibonacci) lattice: one sample per column of width 1/n, heights spaced by
+    // the golden ratio. The start height pairs sample i with sample n-1-i symmetrically about
+    // the centre, so the set's mean is exactly the pixel centre.
+    const double phi = 0.61803398874989484820;  // (sqrt(5) - 1) / 2
+    double start = (1.0 - (count - 1) * phi) / 2.0;
+    for (int i = 0; i < count; ++i) {
+        double y = start + i * phi;
+        samples.push_back({(i + 0.5) / count, y - std::floor(y)});
     }
     return samples;
 }

@@ -12,6 +12,8 @@ SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
     // RTIOW's set_face_normal: settle inside/outside once, here, for shading and refraction.
     sp.front_face = glm::dot(ray.dir, sp.normal) < 0.0;
     sp.facing = sp.front_face ? sp.normal : -sp.normal;
+    Vec3 smooth = shading_normal(prim.shape, sp.point, sp.normal);
+    sp.shading = sp.front_face ? smooth : -smooth;
     return sp;
 }
 

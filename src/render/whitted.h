@@ -3,6 +3,7 @@
 // out for students in docs/rendering.md.
 #pragma once
 
+#include "accel/bvh.h"
 #include "core/ray.h"
 #include "render/ray_counts.h"
 #include "scene/scene.h"
@@ -12,6 +13,7 @@ namespace strahl {
 struct TraceContext {
     const Scene& scene;
     RayCounts& counts;
+    const Bvh* bvh = nullptr;  ///< the scene's BVH; null: plain loops over the primitives
 };
 
 /// Radiance arriving along `ray` (not counted here: the caller counts its own ray by kind).

@@ -31,7 +31,10 @@ struct Camera {
     Vec3 eye{0.0, 0.0, -5.0};
     Vec3 look_at{0.0};
     Vec3 up{0.0, 1.0, 0.0};
-    double fov = 45.0;         ///< perspective: vertical field of view in degrees
+    double fov = 45.0;  ///< perspective: vertical field of view in degrees
+    /// NFF's convention: `fov` spans the centres of the top and bottom pixel rows rather than
+    /// the image's edges (SPD shoots one ray per pixel corner, 513 for 512 pixels).
+    bool fov_spans_pixel_centers = false;
     double view_width = 10.0;  ///< orthographic: width of the view in scene units
 };
 
@@ -39,8 +42,8 @@ enum class LightKind { point, directional };
 
 struct Light {
     LightKind kind = LightKind::point;
-    Vec3 position{0.0};                ///< point lights
-    Vec3 direction{0.0, -1.0, 0.0};    ///< directional lights: unit, the way the light travels
+    Vec3 position{0.0};              ///< point lights
+    Vec3 direction{0.0, -1.0, 0.0};  ///< directional lights: unit, the way the light travels
     Color color{1.0};
     double intensity = 1.0;
     SourceLoc loc;
@@ -66,6 +69,9 @@ struct Material {
     double reflect = 0.0;       ///< mirror reflection weight
     double transparency = 0.0;  ///< refraction weight (Fresnel-split with reflection)
     double ior = 1.5;           ///< index of refraction, against vacuum outside
+    /// Split the transparent share between reflection and refraction by Schlick's Fresnel
+    /// term (the default). Off (NFF): reflect and transparency are the fixed weights.
+    bool fresnel = true;
     std::optional<Checker> checker;
     SourceLoc loc;
 };

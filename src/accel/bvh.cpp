@@ -1,0 +1,171 @@
+// Building the BVH: binned surface area heuristic, flattened depth first.
+#include "accel/bvh.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+
+namespace strahl {
+
+namespace {
+
+constexpr int kBins = 16;
+/// Relative costs of visiting a node and of testing a primitive, for the SAH.
+constexpr double kTraversalCost = 1.0;
+constexpr double kIntersectCost = 1.0;
+/// Below this depth the SAH decides; deeper, splits are at the median, which bounds the depth
+/// (and the traversal stack) for any input.
+constexpr int kMaxSahDepth = 48;
+
+struct Item {
+    Bounds box;
+    Vec3 centroid;
+    std::int32_t index;
+};
+
+double surface_area(const Bounds& b) {
+    if (b.empty()) return 0.0;
+    Vec3 e = b.extent();
+    return 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
+}
+
+struct Builder {
+    std::vector<Item>& items;
+    Bvh& bvh;
+
+    int make_leaf(int node, size_t begin, size_t end) {
+        BvhNode& n = bvh.nodes[static_cast<size_t>(node)];
+        n.offset = static_cast<std::int32_t>(bvh.order.size());
+        n.count = static_cast<std::uint16_t>(end - begin);
+        for (size_t i = begin; i < end; ++i) bvh.order.push_back(items[i].index);
+        return 1;
+    }
+
+    /// Builds the subtree of items[begin, end) into a new node; returns the subtree's depth.
+    int build(size_t begin, size_t end, int depth) {
+        int node = static_cast<int>(bvh.nodes.size());
+        bvh.nodes.emplace_back();
+        Bounds box, centroids;
+        for (size_t i = begin; i < end; ++i) {
+            box.expand(items[i].box);
+            centroids.expand(items[i].centroid);
+        }
+        bvh.nodes[static_cast<size_t>(node)].box = box;
+        size_t n = end - begin;
+        if (n == 1) return make_leaf(node, begin, end);
+
+        size_t mid = begin;
+        int axis = 0;
+        Vec3 extent = centroids.extent();
+        if (extent.y > extent[axis]) axis = 1;
+        if (extent.z > extent[axis]) axis = 2;
+
+        if (depth < kMaxSahDepth && extent[axis] > 0.0) {
+            // Binned SAH over all three axes.
+            double best_cost = kInfinity;
+            int best_axis = -1, best_split = 0;
+            for (int a = 0; a < 3; ++a) {
+                if (!(extent[a] > 0.0)) continue;
+                std::array<Bounds, kBins> bin_box;
+                std::array<size_t, kBins> bin_count{};
+                double scale = kBins / extent[a];
+                auto bin_of = [&](const Item& it) {
+                    int b = static_cast<int>((it.centroid[a] - centroids.lo[a]) * scale);
+                    return std::clamp(b, 0, kBins - 1);
+                };
+                for (size_t i = begin; i < end; ++i) {
+                    int b = bin_of(items[i]);
+                    bin_box[static_cast<size_t>(b)].expand(items[i].box);
+                    ++bin_count[static_cast<size_t>(b)];
+                }
+                // Sweep from the right, then from the left.
+                std::array<double, kBins> right_area{};
+                std::array<size_t, kBins> right_count{};
+                Bounds acc;
+                size_t cnt = 0;
+                for (int b = kBins - 1; b > 0; --b) {
+                    acc.expand(bin_box[static_cast<size_t>(b)]);
+                    cnt += bin_count[static_cast<size_t>(b)];
+                    right_area[static_cast<size_t>(b)] = surface_area(acc);
+                    right_count[static_cast<size_t>(b)] = cnt;
+                }
+                acc = Bounds{};
+                cnt = 0;
+                for (int b = 0; b < kBins - 1; ++b) {
+                    acc.expand(bin_box[static_cast<size_t>(b)]);
+                    cnt += bin_count[static_cast<size_t>(b)];
+                    size_t rc = right_count[static_cast<size_t>(b + 1)];
+                    if (cnt == 0 || rc == 0) continue;
+                    double cost = surface_area(acc) * static_cast<double>(cnt) +
+                                  right_area[static_cast<size_t>(b + 1)] * static_cast<double>(rc);
+                    if (cost < best_cost) {
+                        best_cost = cost;
+                        best_axis = a;
+                        best_split = b;
+                    }
+                }
+            }
+            double area = surface_area(box);
+            double leaf_cost = kIntersectCost * static_cast<double>(n);
+            double split_cost =
+                kTraversalCost + kIntersectCost * (area > 0.0 ? best_cost / area : kInfinity);
+            if (best_axis >= 0 && n <= static_cast<size_t>(kMaxLeafSize) && leaf_cost <= split_cost)
+                return make_leaf(node, begin, end);
+            if (best_axis >= 0) {
+                axis = best_axis;
+                double scale = kBins / extent[axis];
+                auto it = std::partition(
+                    items.begin() + static_cast<std::ptrdiff_t>(begin),
+                    items.begin() + static_cast<std::ptrdiff_t>(end), [&](const Item& item) {
+                        int b =
+                            static_cast<int>((item.centroid[axis] - centroids.lo[axis]) * scale);
+                        return std::clamp(b, 0, kBins - 1) <= best_split;
+                    });
+                mid = static_cast<size_t>(it - items.begin());
+            }
+        } else if (n <= static_cast<size_t>(kMaxLeafSize)) {
+            return make_leaf(node, begin, end);
+        }
+        if (mid == begin || mid == end) {
+            // No useful SAH split (coincident centroids, or too deep): halve at the median.
+            mid = begin + n / 2;
+            std::nth_element(
+                items.begin() + static_cast<std::ptrdiff_t>(begin),
+                items.begin() + static_cast<std::ptrdiff_t>(mid),
+                items.begin() + static_cast<std::ptrdiff_t>(end),
+                [&](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+        }
+        bvh.nodes[static_cast<size_t>(node)].axis = static_cast<std::uint8_t>(axis);
+        int left_depth = build(begin, mid, depth + 1);
+        bvh.nodes[static_cast<size_t>(node)].offset = static_cast<std::int32_t>(bvh.nodes.size());
+        int right_depth = build(mid, end, depth + 1);
+        return 1 + std::max(left_depth, right_depth);
+    }
+};
+
+}  // namespace
+
+Bvh build_bvh(const std::vector<Primitive>& primitives) {
+    auto start = std::chrono::steady_clock::now();
+    Bvh bvh;
+    std::vector<Item> items;
+    items.reserve(primitives.size());
+    for (size_t i = 0; i < primitives.size(); ++i) {
+        Bounds b = bounds(primitives[i].shape);
+        if (b.finite() && !b.empty())
+            items.push_back({b, b.center(), static_cast<std::int32_t>(i)});
+        else
+            bvh.unbounded.push_back(static_cast<std::int32_t>(i));
+    }
+    if (!items.empty()) {
+        bvh.nodes.reserve(2 * items.size());
+        bvh.order.reserve(items.size());
+        Builder builder{items, bvh};
+        bvh.depth = builder.build(0, items.size(), 0);
+    }
+    bvh.build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return bvh;
+}
+
+}  // namespace strahl

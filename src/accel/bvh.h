@@ -1,0 +1,37 @@
+// A bounding volume hierarchy over the scene's bounded primitives, built with the surface area
+// heuristic and flattened into one array for traversal. Unbounded primitives (planes, infinite
+// cylinders) stay outside it and are tested on every ray.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "geometry/bounds.h"
+#include "scene/scene.h"
+
+namespace strahl {
+
+/// One node of the flattened tree. An interior node's first child follows it in the array;
+/// `offset` is the index of the second. A leaf holds `count` > 0 primitives starting at
+/// `offset` in Bvh::order.
+struct BvhNode {
+    Bounds box;
+    std::int32_t offset = 0;
+    std::uint16_t count = 0;
+    std::uint8_t axis = 0;  ///< interior: the split axis, to visit the nearer child first
+};
+
+struct Bvh {
+    std::vector<BvhNode> nodes;           ///< nodes[0] is the root (empty: no bounded primitive)
+    std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
+    std::vector<std::int32_t> unbounded;  ///< primitives outside the tree
+    double build_seconds = 0.0;
+    int depth = 0;  ///< longest root-to-leaf path (1 for a lone leaf)
+};
+
+/// Builds the hierarchy (binned SAH, at most kMaxLeafSize primitives per leaf).
+Bvh build_bvh(const std::vector<Primitive>& primitives);
+
+inline constexpr int kMaxLeafSize = 4;
+
+}  // namespace strahl

@@ -1,0 +1,226 @@
+// Ray–cone intersection. Along the line, the squared distance from the axis minus the squared
+// radius at that height is a quadratic q(t); the solid is where q(t) <= 0 between the cap planes.
+#include "geometry/cone.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/numeric.h"
+
+namespace strahl {
+
+namespace {
+
+struct Frame {
+    double h0, dh;   ///< axial coordinate of the origin, and its rate along the ray
+    double a, b, c;  ///< q(t) = a t² + 2 b t + c
+};
+
+Frame frame(const Cone& cone, const Ray& ray) {
+    Vec3 o = ray.origin - cone.base;
+    Frame f;
+    f.h0 = glm::dot(o, cone.axis);
+    f.dh = glm::dot(ray.dir, cone.axis);
+    Vec3 o_perp = o - f.h0 * cone.axis;
+    Vec3 d_perp = ray.dir - f.dh * cone.axis;
+    double r0 = cone.base_radius + cone.slope * f.h0;  // radius at the origin's height
+    double dr = cone.slope * f.dh;
+    f.a = glm::dot(d_perp, d_perp) - dr * dr;
+    f.b = glm::dot(o_perp, d_perp) - r0 * dr;
+    f.c = glm::dot(o_perp, o_perp) - r0 * r0;
+    return f;
+}
+
+double size_of(const Cone& c) {
+    return std::max({c.base_radius, c.top_radius, 1e-300});
+}
+
+/// The roots of q, stable form; false if q has none. A root pair closer than kTouchRel of the
+/// cone's size is a tangent (touch).
+struct Roots {
+    double t0, t1;
+    bool touch;
+};
+
+bool roots(const Cone& cone, const Frame& f, const Ray& ray, Roots& out) {
+    double dd = glm::dot(ray.dir, ray.dir);
+    if (std::abs(f.a) <= kParallelRel * dd) {
+        // Parallel to a generator line: q is linear.
+        if (f.b == 0.0) return false;
+        double t = -f.c / (2.0 * f.b);
+        out = {t, t, false};
+        return true;
+    }
+    double disc = f.b * f.b - f.a * f.c;
+    if (disc < 0.0) return false;
+    double root = std::sqrt(disc);
+    double q = -(f.b + std::copysign(root, f.b));
+    double t0 = q / f.a;
+    double t1 = q != 0.0 ? f.c / q : t0;
+    if (t0 > t1) std::swap(t0, t1);
+    double chord = (t1 - t0) * std::sqrt(dd);
+    out = {t0, t1, chord <= kTouchRel * size_of(cone)};
+    if (out.touch) out.t0 = out.t1 = 0.5 * (t0 + t1);
+    return true;
+}
+
+struct Chord {
+    double t_in, t_out;
+    Part part_in, part_out;
+};
+
+/// The closed frustum's chord: {q <= 0} intersected with the slab between the caps.
+bool capped_chord(const Cone& cone, const Ray& ray, Chord& out, bool& touch) {
+    Frame f = frame(cone, ray);
+    double s0 = -kInfinity, s1 = kInfinity;
+    Part p0 = Part::surface, p1 = Part::surface;
+    if (std::abs(f.dh) <= kParallelRel * glm::length(ray.dir)) {
+        if (f.h0 < 0.0 || f.h0 > cone.height) return false;
+    } else {
+        double t_base = -f.h0 / f.dh, t_top = (cone.height - f.h0) / f.dh;
+        if (t_base < t_top) {
+            s0 = t_base, s1 = t_top, p0 = Part::cap_base, p1 = Part::cap_top;
+        } else {
+            s0 = t_top, s1 = t_base, p0 = Part::cap_top, p1 = Part::cap_base;
+        }
+    }
+    // Where q(t) <= 0: between the roots when a > 0, outside them when a < 0.
+    Roots r{};
+    bool has_roots = roots(cone, f, ray, r);
+    double lo = s0, hi = s1;
+    Part plo = p0, phi = p1;
+    auto clip = [&](double a_lo, double a_hi) {
+        if (a_lo > lo) lo = a_lo, plo = Part::surface;
+        if (a_hi < hi) hi = a_hi, phi = Part::surface;
+    };
+    bool linear = std::abs(f.a) <= kParallelRel * glm::dot(ray.dir, ray.dir);
+    if (!has_roots) {
+        if (f.a > 0.0 || (linear && f.c > 0.0)) return false;  // q > 0 everywhere
+    } else if (linear) {
+        // q(t) = 2b t + c: inside on one side of the root.
+        if (f.b > 0.0)
+            clip(-kInfinity, r.t0);
+        else
+            clip(r.t0, kInfinity);
+    } else if (f.a > 0.0) {
+        clip(r.t0, r.t1);
+    } else {
+        // Two half-lines; within the slab only one can hold the frustum. Keep the longer piece.
+        double left = std::min(hi, r.t0) - lo;
+        double right = hi - std::max(lo, r.t1);
+        if (left >= right)
+            clip(-kInfinity, r.t0);
+        else
+            clip(r.t1, kInfinity);
+    }
+    if (lo > hi) return false;
+    out = {lo, hi, plo, phi};
+    touch = (r.touch && has_roots && plo == Part::surface) ||
+            (hi - lo) * glm::length(ray.dir) <= kTouchRel * size_of(cone);
+    return true;
+}
+
+bool within_height(const Cone& cone, const Frame& f, double t) {
+    double h = f.h0 + t * f.dh;
+    return h >= 0.0 && h <= cone.height;
+}
+
+}  // namespace
+
+Cone make_cone(const Vec3& base, double base_radius, const Vec3& top, double top_radius,
+               bool capped) {
+    Cone c;
+    c.base = base;
+    c.top = top;
+    c.base_radius = base_radius;
+    c.top_radius = top_radius;
+    c.capped = capped;
+    c.height = glm::length(top - base);
+    c.axis = (top - base) / c.height;
+    c.slope = (top_radius - base_radius) / c.height;
+    return c;
+}
+
+std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range) {
+    if (c.capped) {
+        Chord chord;
+        bool touch = false;
+        if (!capped_chord(c, ray, chord, touch) || touch) return std::nullopt;
+        if (range.surrounds(chord.t_in)) return Hit{chord.t_in, -1, chord.part_in};
+        if (range.surrounds(chord.t_out)) return Hit{chord.t_out, -1, chord.part_out};
+        return std::nullopt;
+    }
+    Frame f = frame(c, ray);
+    Roots r;
+    if (!roots(c, f, ray, r) || r.touch) return std::nullopt;
+    for (double t : {r.t0, r.t1})
+        if (range.surrounds(t) && within_height(c, f, t)) return Hit{t, -1, Part::surface};
+    return std::nullopt;
+}
+
+void crossings(const Cone& c, const Ray& line, CrossingList& out) {
+    if (c.capped) {
+        Chord chord;
+        bool touch = false;
+        if (!capped_chord(c, line, chord, touch)) return;
+        if (touch) {
+            out.push_back({0.5 * (chord.t_in + chord.t_out), CrossingKind::touch, chord.part_in});
+            return;
+        }
+        out.push_back({chord.t_in, CrossingKind::enter, chord.part_in});
+        out.push_back({chord.t_out, CrossingKind::exit, chord.part_out});
+        return;
+    }
+    Frame f = frame(c, line);
+    Roots r;
+    if (!roots(c, f, line, r)) return;
+    if (r.touch) {
+        if (within_height(c, f, r.t0)) out.push_back({r.t0, CrossingKind::touch, Part::surface});
+        return;
+    }
+    for (double t : {r.t0, r.t1}) {
+        if (!within_height(c, f, t)) continue;
+        Vec3 point, normal;
+        surface_at(c, line.at(t), Part::surface, point, normal);
+        bool entering = glm::dot(line.dir, normal) < 0.0;
+        out.push_back({t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
+        if (r.t0 == r.t1) break;  // the linear case has one root
+    }
+}
+
+void surface_at(const Cone& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
+    Vec3 o = p - c.base;
+    double h = glm::dot(o, c.axis);
+    if (part == Part::cap_base) {
+        normal = -c.axis;
+        point = p - h * c.axis;
+        return;
+    }
+    if (part == Part::cap_top) {
+        normal = c.axis;
+        point = p - (h - c.height) * c.axis;
+        return;
+    }
+    Vec3 radial = o - h * c.axis;
+    double len = glm::length(radial);
+    Vec3 out_dir = len > 0.0
+                       ? radial / len
+                       : glm::normalize(glm::cross(
+                             c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
+    double r = c.base_radius + c.slope * h;
+    // The gradient of |p⊥|² - r(h)²: radially out, tilted by the slope.
+    normal = glm::normalize(out_dir - c.slope * c.axis);
+    point = c.base + h * c.axis + std::max(0.0, r) * out_dir;
+}
+
+Bounds bounds(const Cone& c) {
+    Vec3 e = glm::sqrt(glm::max(Vec3{0.0}, Vec3{1.0} - c.axis * c.axis));
+    Bounds b;
+    b.expand(c.base - c.base_radius * e);
+    b.expand(c.base + c.base_radius * e);
+    b.expand(c.top - c.top_radius * e);
+    b.expand(c.top + c.top_radius * e);
+    return b;
+}
+
+}  // namespace strahl

@@ -1,0 +1,91 @@
+// Ray–polygon intersection: the plane, then the even-odd rule in 2D.
+#include "geometry/polygon.h"
+
+#include <cmath>
+
+#include "core/numeric.h"
+
+namespace strahl {
+
+namespace {
+
+Vec3 newell_normal(const std::vector<Vec3>& v) {
+    Vec3 n{0.0};
+    for (size_t i = 0; i < v.size(); ++i) {
+        const Vec3& a = v[i];
+        const Vec3& b = v[(i + 1) % v.size()];
+        n.x += (a.y - b.y) * (a.z + b.z);
+        n.y += (a.z - b.z) * (a.x + b.x);
+        n.z += (a.x - b.x) * (a.y + b.y);
+    }
+    return n;
+}
+
+Vec2 drop(const Vec3& p, int axis) {
+    return axis == 0 ? Vec2{p.y, p.z} : axis == 1 ? Vec2{p.z, p.x} : Vec2{p.x, p.y};
+}
+
+/// Even-odd rule: a point is inside when a half-line from it crosses the outline an odd
+/// number of times. Edges are half-open in y, so a vertex on the half-line counts once.
+bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
+    bool in = false;
+    for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+        const Vec2& a = poly[i];
+        const Vec2& b = poly[j];
+        if ((a.y > q.y) != (b.y > q.y)) {
+            double x = a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y);
+            if (q.x < x) in = !in;
+        }
+    }
+    return in;
+}
+
+std::optional<double> plane_t(const Polygon& poly, const Ray& ray) {
+    double dn = glm::dot(ray.dir, poly.normal);
+    if (std::abs(dn) <= kParallelRel * glm::length(ray.dir)) return std::nullopt;
+    double t = glm::dot(poly.vertices[0] - ray.origin, poly.normal) / dn;
+    if (!inside(poly.projected, drop(ray.at(t), poly.drop_axis))) return std::nullopt;
+    return t;
+}
+
+}  // namespace
+
+double polygon_area(const std::vector<Vec3>& vertices) {
+    return vertices.size() < 3 ? 0.0 : 0.5 * glm::length(newell_normal(vertices));
+}
+
+Polygon make_polygon(std::vector<Vec3> vertices) {
+    Polygon poly;
+    poly.vertices = std::move(vertices);
+    poly.normal = glm::normalize(newell_normal(poly.vertices));
+    Vec3 a = glm::abs(poly.normal);
+    poly.drop_axis = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    for (const Vec3& v : poly.vertices) poly.projected.push_back(drop(v, poly.drop_axis));
+    return poly;
+}
+
+std::optional<Hit> first_hit(const Polygon& poly, const Ray& ray, Range range) {
+    auto t = plane_t(poly, ray);
+    if (!t || !range.surrounds(*t)) return std::nullopt;
+    return Hit{*t, -1, Part::surface};
+}
+
+void crossings(const Polygon& poly, const Ray& line, CrossingList& out) {
+    auto t = plane_t(poly, line);
+    if (!t) return;
+    bool entering = glm::dot(line.dir, poly.normal) < 0.0;
+    out.push_back({*t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
+}
+
+void surface_at(const Polygon& poly, const Vec3& p, Part, Vec3& point, Vec3& normal) {
+    normal = poly.normal;
+    point = p - glm::dot(p - poly.vertices[0], poly.normal) * poly.normal;
+}
+
+Bounds bounds(const Polygon& poly) {
+    Bounds b;
+    for (const Vec3& v : poly.vertices) b.expand(v);
+    return b;
+}
+
+}  // namespace strahl

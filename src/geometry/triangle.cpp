@@ -1,0 +1,95 @@
+// The watertight ray–triangle test and what follows from it.
+#include "geometry/triangle.h"
+
+#include <cmath>
+
+namespace strahl {
+
+namespace {
+
+struct TriangleHit {
+    double t;
+    double det;  ///< its sign says which side the ray comes from
+};
+
+/// Woop et al.: shear and scale space so the ray runs along +z from the origin, then decide
+/// inside/outside with 2D edge functions. The edge functions of two triangles sharing an edge
+/// are computed from the same numbers with opposite signs, which is what makes it watertight.
+std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray) {
+    const Vec3& d = ray.dir;
+    Vec3 ad = glm::abs(d);
+    int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+    int kx = (kz + 1) % 3;
+    int ky = (kx + 1) % 3;
+    if (d[kz] < 0.0) std::swap(kx, ky);  // keep the winding direction
+    if (d[kz] == 0.0) return std::nullopt;
+    double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
+
+    Vec3 a = tri.v0 - ray.origin, b = tri.v1 - ray.origin, c = tri.v2 - ray.origin;
+    double ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
+    double bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
+    double cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
+    double u = cx * by - cy * bx;
+    double v = ax * cy - ay * cx;
+    double w = bx * ay - by * ax;
+    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return std::nullopt;
+    double det = u + v + w;
+    if (det == 0.0) return std::nullopt;  // edge-on: the line lies in the triangle's plane
+    double t_scaled = u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz];
+    return TriangleHit{t_scaled / det, det};
+}
+
+Vec3 geometric_normal(const Triangle& tri) {
+    Vec3 n = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+    double len = glm::length(n);
+    return len > 0.0 ? n / len : Vec3{0.0, 0.0, 1.0};
+}
+
+}  // namespace
+
+std::optional<Hit> first_hit(const Triangle& tri, const Ray& ray, Range range) {
+    auto h = intersect(tri, ray);
+    if (!h || !range.surrounds(h->t)) return std::nullopt;
+    return Hit{h->t, -1, Part::surface};
+}
+
+void crossings(const Triangle& tri, const Ray& line, CrossingList& out) {
+    auto h = intersect(tri, line);
+    if (!h) return;
+    // Counter-clockwise seen from outside: a line against the normal goes in.
+    bool entering = glm::dot(line.dir, glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0)) < 0.0;
+    out.push_back({h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
+}
+
+void surface_at(const Triangle& tri, const Vec3& p, Part, Vec3& point, Vec3& normal) {
+    normal = geometric_normal(tri);
+    point = p - glm::dot(p - tri.v0, normal) * normal;
+}
+
+Vec3 shading_normal(const Triangle& tri, const Vec3& p) {
+    if (!tri.has_normals) return geometric_normal(tri);
+    // Barycentric coordinates of p from sub-triangle areas.
+    Vec3 n = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+    double area2 = glm::dot(n, n);
+    if (!(area2 > 0.0)) return geometric_normal(tri);
+    double b1 = glm::dot(glm::cross(p - tri.v0, tri.v2 - tri.v0), n) / area2;
+    double b2 = glm::dot(glm::cross(tri.v1 - tri.v0, p - tri.v0), n) / area2;
+    double b0 = 1.0 - b1 - b2;
+    Vec3 s = b0 * tri.n0 + b1 * tri.n1 + b2 * tri.n2;
+    double len = glm::length(s);
+    return len > 0.0 ? s / len : geometric_normal(tri);
+}
+
+Bounds bounds(const Triangle& tri) {
+    Bounds b;
+    b.expand(tri.v0);
+    b.expand(tri.v1);
+    b.expand(tri.v2);
+    return b;
+}
+
+double double_area(const Triangle& tri) {
+    return glm::length(glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0));
+}
+
+}  // namespace strahl

@@ -1,0 +1,19 @@
+// Reader for NFF, the Neutral File Format of Eric Haines' Standard Procedural Databases (SPD),
+// rendered the way SPD's testing rules intend (docs/nff.md).
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace strahl {
+
+/// Builds a Scene from NFF text. `name` is the file name used in diagnostics. Throws InputError
+/// at the first problem, positioned file:line:col. Degenerate polygons (zero area, as some SPD
+/// teapot patches are) are skipped with one summary warning appended to *warnings.
+Scene read_nff(std::string_view text, const std::string& name,
+               std::vector<std::string>* warnings = nullptr);
+
+}  // namespace strahl

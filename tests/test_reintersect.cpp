@@ -1,0 +1,312 @@
+// Property test (pbrt's Reintersect): a ray leaving a surface must not hit that surface again,
+// for every shape kind at scales 1e-3 to 1e4, near the origin and far from it.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <variant>
+
+#include "core/numeric.h"  // offset_origin
+#include "geometry/shape.h"
+#include "render/intersect.h"
+#include "render/surface.h"
+
+using namespace strahl;
+
+namespace {
+
+constexpr std::uint64_t kSeed = 0x5eed2024;
+constexpr int kRaysPerCase = 10000;
+constexpr double kScales[] = {1e-3, 1e-1, 1.0, 1e2, 1e4};
+constexpr double kFarFactor = 1e4;  // "far" shapes sit this many sizes away from the origin
+
+constexpr double kMinCos = 1e-3;        // departures closer to the tangent plane are not judged
+constexpr double kMinExpected = 1e-3;   // nor are those whose true exit is nearer (× size)
+constexpr double kEdgeRel = 1e-6;       // nor those this near (× size) to a rim or a tie of faces
+constexpr double kMinTravel = 1e-4;     // a hit nearer than this (× size) is a re-hit
+constexpr double kDistRel = 1e-9;       // error allowed on the far-side distance (× size), on top
+                                        // of what the start offset can explain:
+constexpr double kOffsetBudget = 1e-8;  // the largest start offset accepted, × (1 + max|p|)
+
+enum class Kind { sphere, capped, open, infinite, plane };
+
+const char* kind_name(Kind k) {
+    switch (k) {
+        case Kind::sphere: return "sphere";
+        case Kind::capped: return "capped cylinder";
+        case Kind::open: return "open cylinder";
+        case Kind::infinite: return "infinite cylinder";
+        case Kind::plane: return "plane";
+    }
+    return "?";
+}
+
+double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+Vec3 random_in_ball(std::mt19937_64& rng) {
+    for (;;) {
+        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+        double l2 = glm::dot(v, v);
+        if (l2 <= 1.0 && l2 > 1e-6) return v;
+    }
+}
+
+Vec3 random_unit(std::mt19937_64& rng) {
+    return glm::normalize(random_in_ball(rng));
+}
+
+/// A random shape of the given kind and size, centred near the origin or far from it.
+Shape random_shape(Kind kind, double size, bool far, std::mt19937_64& rng) {
+    Vec3 centre = far ? kFarFactor * size * random_unit(rng) : 2.0 * size * random_in_ball(rng);
+    double radius = size * uniform(rng, 0.5, 1.5);
+    if (kind == Kind::sphere) return Sphere{centre, radius};
+    if (kind == Kind::plane) return Plane{centre, random_unit(rng)};
+    Vec3 half_axis = 0.5 * size * uniform(rng, 1.0, 3.0) * random_unit(rng);
+    CylinderKind ck = kind == Kind::capped ? CylinderKind::capped
+                      : kind == Kind::open ? CylinderKind::open
+                                           : CylinderKind::infinite;
+    return make_cylinder(centre - half_axis, centre + half_axis, radius, ck);
+}
+
+Vec3 shape_centre(const Shape& s) {
+    if (auto* sp = std::get_if<Sphere>(&s)) return sp->center;
+    if (auto* pl = std::get_if<Plane>(&s)) return pl->point;
+    const auto& c = std::get<Cylinder>(s);
+    return 0.5 * (c.base + c.top);
+}
+
+/// What geometry says a ray leaving the surface at p (outward unit normal n, on `part`) along
+/// the unit direction d must meet next.
+struct Expected {
+    bool judged = false;  ///< false: too near a tangent, a rim or a tie to call
+    bool hit = false;
+    double t = 0.0;
+    Part part = Part::surface;
+};
+
+Expected no_hit() {
+    return {true, false, 0.0, Part::surface};
+}
+Expected hit_at(double t, Part part) {
+    return {true, true, t, part};
+}
+
+/// Distance from p to the side of the cylinder along d, in the plane across the axis, for a
+/// point inside the circle or on it.
+double side_exit(const Cylinder& c, const Vec3& p, const Vec3& d) {
+    Vec3 o = p - c.base;
+    Vec3 q = o - glm::dot(o, c.axis) * c.axis;
+    Vec3 dp = d - glm::dot(d, c.axis) * c.axis;
+    double dd = glm::dot(dp, dp);
+    if (dd == 0.0) return kInfinity;
+    double qd = glm::dot(q, dp);
+    double inside = std::max(0.0, c.radius * c.radius - glm::dot(q, q));
+    return (-qd + std::sqrt(qd * qd + dd * inside)) / dd;
+}
+
+Expected expected_next(const Shape& shape, const Vec3& p, Part part, const Vec3& n, const Vec3& d,
+                       double size) {
+    // Leaving outwards: every solid here is convex, the open tube is part of a convex
+    // boundary, and a plane is crossed once. Nothing can be hit.
+    if (glm::dot(d, n) > 0.0) return no_hit();
+    if (std::holds_alternative<Plane>(shape)) return no_hit();
+    double cosine = -glm::dot(d, n);
+    if (cosine < kMinCos) return {};
+
+    double t = 0.0;
+    Part next = Part::surface;
+    if (auto* s = std::get_if<Sphere>(&shape)) {
+        t = 2.0 * s->radius * cosine;  // the chord
+    } else {
+        const auto& c = std::get<Cylinder>(shape);
+        double h = glm::dot(p - c.base, c.axis);
+        double dh = glm::dot(d, c.axis);
+        double t_side = side_exit(c, p, d);
+        if (c.kind == CylinderKind::infinite) {
+            t = t_side;
+        } else if (c.kind == CylinderKind::open) {
+            // The far wall, unless the ray leaves through an open end first.
+            double h_exit = h + t_side * dh;
+            if (std::abs(h_exit) < kEdgeRel * size || std::abs(h_exit - c.height) < kEdgeRel * size)
+                return {};
+            if (h_exit < 0.0 || h_exit > c.height) return no_hit();
+            t = t_side;
+        } else {
+            // Capped: the nearer of the side and the cap plane ahead.
+            double t_slab = kInfinity;
+            if (part == Part::cap_top)
+                t_slab = c.height / -dh;
+            else if (part == Part::cap_base)
+                t_slab = c.height / dh;
+            else if (dh > 0.0)
+                t_slab = (c.height - h) / dh;
+            else if (dh < 0.0)
+                t_slab = -h / dh;
+            if (std::abs(t_side - t_slab) < kEdgeRel * size) return {};
+            t = std::min(t_side, t_slab);
+            next = t_side < t_slab ? Part::surface : dh > 0.0 ? Part::cap_top : Part::cap_base;
+        }
+    }
+    if (t < kMinExpected * size) return {};
+    return hit_at(t, next);
+}
+
+/// The counts for one shape kind, scale and placement, with the first failure spelled out.
+struct Tally {
+    int samples = 0;
+    int judged = 0;
+    int inward = 0;
+    int from_caps = 0;
+    int rehits = 0;  // hits nearer than kMinTravel·size: the surface found itself again
+    int wrong = 0;   // a far side missed, a hit where none should be, wrong distance or face
+    int scene_mismatch = 0;  // closest_hit on a one-primitive scene disagrees with first_hit
+    std::string first_failure;
+
+    void fail(int& counter, std::uint64_t index, const std::string& what) {
+        ++counter;
+        if (first_failure.empty()) {
+            std::ostringstream os;
+            os << "case index " << index << ": " << what;
+            first_failure = os.str();
+        }
+    }
+};
+
+std::string describe(const Expected& e, const std::optional<Hit>& got) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "expected ";
+    if (e.hit)
+        os << "a hit at t = " << e.t << " part " << static_cast<int>(e.part);
+    else
+        os << "no hit";
+    os << ", got ";
+    if (got)
+        os << "t = " << got->t << " part " << static_cast<int>(got->part);
+    else
+        os << "no hit";
+    return os.str();
+}
+
+Tally run_case(Kind kind, int scale_index, bool far) {
+    const double size = kScales[scale_index];
+    // Every ray has its own seed, so a failing index can be rerun alone.
+    const std::uint64_t first_index =
+        ((static_cast<std::uint64_t>(kind) * 8 + static_cast<std::uint64_t>(scale_index)) * 2 +
+         (far ? 1 : 0)) *
+        static_cast<std::uint64_t>(kRaysPerCase);
+
+    Scene scene;
+    scene.materials.push_back(Material{});
+    scene.primitives.push_back(Primitive{});
+
+    Tally tally;
+    for (int i = 0; i < kRaysPerCase; ++i) {
+        const std::uint64_t index = first_index + static_cast<std::uint64_t>(i);
+        std::mt19937_64 rng(kSeed + index);
+        const Shape shape = random_shape(kind, size, far, rng);
+        const Vec3 centre = shape_centre(shape);
+
+        // Shoot at the shape from a few sizes away until something is hit.
+        Ray ray;
+        std::optional<Hit> hit;
+        for (int attempt = 0; attempt < 100 && !hit; ++attempt) {
+            Vec3 origin = centre + 5.0 * size * random_unit(rng);
+            Vec3 target = centre + 1.5 * size * random_in_ball(rng);
+            ray = Ray{origin, target - origin};
+            hit = first_hit(shape, ray, Range::forward());
+        }
+        if (!hit) continue;
+        ++tally.samples;
+
+        Vec3 point, normal;
+        surface_at(shape, ray.at(hit->t), hit->part, point, normal);
+        Vec3 facing = glm::dot(ray.dir, normal) < 0.0 ? normal : -normal;
+        if (hit->part != Part::surface) ++tally.from_caps;
+
+        // A new direction: outwards for even indices, inwards for odd ones.
+        Vec3 d = random_unit(rng);
+        bool want_out = index % 2 == 0;
+        if ((glm::dot(d, normal) > 0.0) != want_out) d = -d;
+        if (!want_out) ++tally.inward;
+        Ray leaving{offset_origin(point, facing, d), d};
+        std::optional<Hit> next = first_hit(shape, leaving, Range::forward());
+
+        // The same through the renderer's path: scene query, shading record, offset.
+        scene.primitives[0].shape = shape;
+        auto scene_hit = closest_hit(scene, ray, Range::forward());
+        bool agree = scene_hit && scene_hit->t == hit->t && scene_hit->part == hit->part &&
+                     scene_hit->prim == 0;
+        if (agree) {
+            SurfacePoint sp = surface_point(scene, ray, *scene_hit);
+            Ray scene_leaving{offset_origin(sp.point, sp.facing, d), d};
+            auto scene_next = closest_hit(scene, scene_leaving, Range::forward());
+            agree = sp.point == point && sp.normal == normal &&
+                    scene_next.has_value() == next.has_value() &&
+                    (!next || (scene_next->t == next->t && scene_next->part == next->part));
+        }
+        if (!agree) tally.fail(tally.scene_mismatch, index, "closest_hit differs from first_hit");
+
+        Expected e = expected_next(shape, point, hit->part, normal, d, size);
+        if (!e.judged) continue;
+        ++tally.judged;
+        if (next && next->t < kMinTravel * size) {
+            tally.fail(tally.rehits, index, "re-hit: " + describe(e, next));
+            continue;
+        }
+        bool ok = next.has_value() == e.hit;
+        if (ok && e.hit) {
+            // Starting δ off the surface changes a chord met at cosine c by at most δ/c.
+            double delta = kOffsetBudget * (1.0 + max_abs_component(point));
+            double cosine = std::abs(glm::dot(d, normal));
+            double tol = kDistRel * size + 2.0 * delta / cosine;
+            ok = std::abs(next->t - e.t) <= tol && next->part == e.part;
+        }
+        if (!ok) tally.fail(tally.wrong, index, describe(e, next));
+    }
+    return tally;
+}
+
+void check_kind(Kind kind) {
+    for (int s = 0; s < static_cast<int>(std::size(kScales)); ++s) {
+        for (bool far : {false, true}) {
+            Tally t = run_case(kind, s, far);
+            INFO(kind_name(kind) << ", size " << kScales[s] << (far ? ", far away" : ", near")
+                                 << ": " << t.samples << " rays, " << t.judged << " judged, "
+                                 << t.inward << " inward, " << t.from_caps << " from caps");
+            INFO(t.first_failure);
+            CHECK(t.samples == kRaysPerCase);
+            CHECK(t.rehits == 0);
+            CHECK(t.wrong == 0);
+            CHECK(t.scene_mismatch == 0);
+            // Guard the test itself: almost every ray must be judged, half of them inwards.
+            CHECK(t.judged >= kRaysPerCase * 9 / 10);
+            CHECK(t.inward >= kRaysPerCase * 4 / 10);
+            if (kind == Kind::capped) CHECK(t.from_caps >= kRaysPerCase / 20);
+        }
+    }
+}
+
+}  // namespace
+
+TEST_CASE("reintersect: sphere", "[reintersect]") {
+    check_kind(Kind::sphere);
+}
+TEST_CASE("reintersect: capped cylinder, side and caps", "[reintersect]") {
+    check_kind(Kind::capped);
+}
+TEST_CASE("reintersect: open cylinder", "[reintersect]") {
+    check_kind(Kind::open);
+}
+TEST_CASE("reintersect: infinite cylinder", "[reintersect]") {
+    check_kind(Kind::infinite);
+}
+TEST_CASE("reintersect: plane", "[reintersect]") {
+    check_kind(Kind::plane);
+}

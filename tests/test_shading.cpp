@@ -1,0 +1,288 @@
+// Whitted shading through trace() on tiny scenes built in code: ambient, Lambert, shadows
+// (opaque and transparent), mirrors, glass with Fresnel, the depth limit and Phong highlights.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "render/whitted.h"
+
+using namespace strahl;
+using Catch::Matchers::WithinAbs;
+
+namespace {
+
+constexpr double kExact = 1e-12;  // colours that are exact up to a few roundings
+
+/// An empty scene: black background, no ambient light, no lights, no materials yet.
+Scene empty_scene() {
+    Scene s;
+    s.image.background = Color{0.0};
+    s.ambient = Color{0.0};
+    return s;
+}
+
+/// A material that only does what the test switches on.
+Material matte(Color color, double diffuse) {
+    Material m;
+    m.color = color;
+    m.ambient = 0.0;
+    m.diffuse = diffuse;
+    m.specular = 0.0;
+    m.reflect = 0.0;
+    m.transparency = 0.0;
+    return m;
+}
+
+int add_material(Scene& s, const Material& m) {
+    s.materials.push_back(m);
+    return static_cast<int>(s.materials.size()) - 1;
+}
+
+void add_shape(Scene& s, const Shape& shape, int material) {
+    Primitive p;
+    p.shape = shape;
+    p.material = material;
+    s.primitives.push_back(p);
+}
+
+void add_point_light(Scene& s, Vec3 position, double intensity, Color color = Color{1.0}) {
+    Light l;
+    l.kind = LightKind::point;
+    l.position = position;
+    l.intensity = intensity;
+    l.color = color;
+    s.lights.push_back(l);
+}
+
+Color shade(const Scene& s, const Ray& ray, RayCounts& counts) {
+    TraceContext ctx{s, counts};
+    return trace(ctx, ray, 1, 1.0);
+}
+
+bool near(const Color& a, const Color& b) {
+    return glm::length(a - b) <= kExact;
+}
+
+const Plane kFloor{Vec3{0.0}, Vec3{0.0, 1.0, 0.0}};  // y = 0, facing up
+
+}  // namespace
+
+TEST_CASE("shading: a ray that hits nothing returns the background", "[shading]") {
+    Scene s = empty_scene();
+    s.image.background = Color{0.1, 0.2, 0.3};
+    RayCounts counts;
+    CHECK(shade(s, Ray{Vec3{0.0}, Vec3{0.0, 0.0, 1.0}}, counts) == s.image.background);
+    CHECK(counts.total() == 0);
+}
+
+TEST_CASE("shading: with ambient light only, colour = ambient * ka * colour", "[shading]") {
+    Scene s = empty_scene();
+    s.ambient = Color{0.2, 0.4, 0.5};
+    Material m = matte(Color{0.8, 0.6, 0.4}, 0.9);
+    m.ambient = 0.5;
+    add_shape(s, Sphere{Vec3{0.0}, 1.0}, add_material(s, m));
+    RayCounts counts;
+    Color c = shade(s, Ray{Vec3{0.0, 0.0, -5.0}, Vec3{0.0, 0.0, 1.0}}, counts);
+    CHECK(near(c, Color{0.2 * 0.5 * 0.8, 0.4 * 0.5 * 0.6, 0.5 * 0.5 * 0.4}));
+    CHECK(counts.total() == 0);  // no lights: no shadow rays
+}
+
+TEST_CASE("shading: a point light above a diffuse plane", "[shading]") {
+    Scene s = empty_scene();
+    const Color colour{0.5, 0.25, 1.0};
+    const Color light_colour{1.0, 0.5, 0.25};
+    add_shape(s, kFloor, add_material(s, matte(colour, 0.8)));
+    add_point_light(s, Vec3{0.0, 4.0, 0.0}, 2.0, light_colour);
+    const Color full = 0.8 * 2.0 * light_colour * colour;  // diffuse · intensity · colours
+
+    SECTION("straight below the light: cos = 1") {
+        RayCounts counts;
+        Color c = shade(s, Ray{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, -1.0, 0.0}}, counts);
+        CHECK(near(c, full));
+        CHECK(counts.shadow == 1);
+    }
+    SECTION("three units aside: a 3-4-5 triangle, cos = 4/5, no distance falloff") {
+        RayCounts counts;
+        Color c = shade(s, Ray{Vec3{3.0, 5.0, 0.0}, Vec3{0.0, -1.0, 0.0}}, counts);
+        CHECK(near(c, 0.8 * full));
+        CHECK(counts.shadow == 1);
+    }
+}
+
+TEST_CASE("shading: shadows", "[shading]") {
+    Scene s = empty_scene();
+    s.ambient = Color{0.1};
+    const Color colour{0.5, 0.25, 1.0};
+    Material floor = matte(colour, 0.8);
+    floor.ambient = 1.0;
+    add_shape(s, kFloor, add_material(s, floor));
+    add_point_light(s, Vec3{0.0, 4.0, 0.0}, 2.0);
+    // The camera ray looks straight down at (3, 0, 0), 5 units from the light.
+    const Ray down{Vec3{3.0, 5.0, 0.0}, Vec3{0.0, -1.0, 0.0}};
+    const Color ambient_part = 0.1 * colour;
+    const Color direct_part = 0.8 * 2.0 * colour * 0.8;
+    // A ball halfway along the segment from (3, 0, 0) to the light, off the camera ray.
+    const Sphere blocker{Vec3{1.5, 2.0, 0.0}, 0.5};
+
+    SECTION("unblocked, for reference") {
+        RayCounts counts;
+        CHECK(near(shade(s, down, counts), ambient_part + direct_part));
+    }
+    SECTION("an opaque ball takes all the direct light, and the shadow ray is counted") {
+        add_shape(s, blocker, add_material(s, matte(Color{1.0}, 1.0)));
+        RayCounts counts;
+        CHECK(near(shade(s, down, counts), ambient_part));
+        CHECK(counts.shadow == 1);
+    }
+    SECTION("a ball of transparency 0.5 is crossed twice: 0.5^2 of the light passes") {
+        Material glassy = matte(Color{1.0}, 1.0);
+        glassy.transparency = 0.5;
+        add_shape(s, blocker, add_material(s, glassy));
+        RayCounts counts;
+        CHECK(near(shade(s, down, counts), ambient_part + 0.25 * direct_part));
+    }
+    SECTION("a transparent plane in the way is crossed once: 0.5 passes") {
+        Material glassy = matte(Color{1.0}, 1.0);
+        glassy.transparency = 0.5;
+        add_shape(s, Plane{Vec3{0.0, 2.0, 0.0}, Vec3{0.0, 1.0, 0.0}}, add_material(s, glassy));
+        // Look from below that plane, so the camera ray itself never meets it.
+        Ray low{Vec3{3.0, 1.0, -1.0}, Vec3{0.0, -1.0, 1.0}};
+        RayCounts counts;
+        CHECK(near(shade(s, low, counts), ambient_part + 0.5 * direct_part));
+    }
+    SECTION("a light behind the surface casts no shadow ray at all") {
+        s.lights[0].position = Vec3{0.0, -4.0, 0.0};
+        RayCounts counts;
+        CHECK(near(shade(s, down, counts), ambient_part));
+        CHECK(counts.shadow == 0);
+    }
+    SECTION("the far side of a ball, turned from the light, casts no shadow ray either") {
+        Scene ball = empty_scene();
+        add_shape(ball, Sphere{Vec3{0.0}, 1.0}, add_material(ball, matte(Color{1.0}, 1.0)));
+        add_point_light(ball, Vec3{10.0, 0.0, 0.0}, 1.0);
+        RayCounts counts;
+        Color c = shade(ball, Ray{Vec3{-5.0, 0.0, 0.0}, Vec3{1.0, 0.0, 0.0}}, counts);
+        CHECK(c == Color{0.0});
+        CHECK(counts.shadow == 0);
+    }
+}
+
+TEST_CASE("shading: a directional light shines from infinitely far away", "[shading]") {
+    Scene s = empty_scene();
+    add_shape(s, kFloor, add_material(s, matte(Color{0.5}, 1.0)));
+    Light sun;
+    sun.kind = LightKind::directional;
+    sun.direction = glm::normalize(Vec3{0.0, -4.0, 3.0});  // cos θ = 4/5 on the floor
+    sun.intensity = 1.5;
+    s.lights.push_back(sun);
+    const Ray down{Vec3{0.0, 1.0, 0.0}, Vec3{0.0, -1.0, 0.0}};
+    RayCounts counts;
+    CHECK(near(shade(s, down, counts), Color{1.0 * 1.5 * 0.5 * 0.8}));
+    CHECK(counts.shadow == 1);
+
+    SECTION("and anything towards the light, however far, casts a shadow") {
+        add_shape(s, Sphere{Vec3{0.0, 4000.0, -3000.0}, 10.0},
+                  add_material(s, matte(Color{1.0}, 1.0)));
+        CHECK(shade(s, down, counts) == Color{0.0});
+    }
+}
+
+TEST_CASE("shading: a perfect mirror shows what it faces", "[shading]") {
+    Scene s = empty_scene();
+    s.ambient = Color{1.0};
+    // A green wall x = 5 lit by ambient light only: its colour is exactly its own.
+    const Color wall_colour{0.2, 0.7, 0.3};
+    Material wall = matte(wall_colour, 0.0);
+    wall.ambient = 1.0;
+    add_shape(s, Plane{Vec3{5.0, 0.0, 0.0}, Vec3{-1.0, 0.0, 0.0}}, add_material(s, wall));
+    // A red mirror floor that reflects everything and shows none of its own colour.
+    Material mirror = matte(Color{0.9, 0.1, 0.1}, 0.0);
+    mirror.reflect = 1.0;
+    add_shape(s, kFloor, add_material(s, mirror));
+    // Down at 45° onto the floor at (1, 0, 0), then up at 45° into the wall.
+    const Ray ray{Vec3{0.0, 1.0, 0.0}, Vec3{1.0, -1.0, 0.0}};
+
+    SECTION("the mirror returns the wall's colour and counts one reflection ray") {
+        RayCounts counts;
+        CHECK(near(shade(s, ray, counts), wall_colour));
+        CHECK(counts.reflection == 1);
+        CHECK(counts.refraction == 0);
+    }
+    SECTION("at max_depth 1 the camera ray spawns no reflection") {
+        s.image.max_depth = 1;
+        RayCounts counts;
+        CHECK(shade(s, ray, counts) == Color{0.0});
+        CHECK(counts.reflection == 0);
+    }
+}
+
+TEST_CASE("shading: a glass ball splits light by Fresnel", "[shading]") {
+    Scene s = empty_scene();
+    const Color sky{0.3, 0.6, 0.9};
+    s.image.background = sky;
+    Material glass = matte(Color{1.0}, 0.0);
+    glass.transparency = 1.0;
+    glass.ior = 1.5;
+    add_shape(s, Sphere{Vec3{0.0}, 1.0}, add_material(s, glass));
+    const double r0 = 0.04;  // ((1 - 1.5)/(1 + 1.5))²
+
+    SECTION("head on, depth 2: only the 4% reflected off the front reaches the sky") {
+        // The refracted ray reaches the back surface at depth 2 and may spawn nothing more.
+        s.image.max_depth = 2;
+        RayCounts counts;
+        Color c = shade(s, Ray{Vec3{0.0, 0.0, -5.0}, Vec3{0.0, 0.0, 1.0}}, counts);
+        CHECK(near(c, r0 * sky));
+        CHECK(counts.reflection == 1);
+        CHECK(counts.refraction == 1);
+    }
+    SECTION("head on, depth 3: plus 96% in and 96% out again") {
+        s.image.max_depth = 3;
+        RayCounts counts;
+        Color c = shade(s, Ray{Vec3{0.0, 0.0, -5.0}, Vec3{0.0, 0.0, 1.0}}, counts);
+        CHECK(near(c, (r0 + (1.0 - r0) * (1.0 - r0)) * sky));
+        CHECK(counts.reflection == 2);  // off the front, and back inside off the rear
+        CHECK(counts.refraction == 2);  // in, and out
+    }
+    SECTION("at cos = 0.8 the reflected share is Schlick's R0 + (1 - R0)(1 - cos)^5") {
+        s.image.max_depth = 2;
+        RayCounts counts;
+        Color c = shade(s, Ray{Vec3{0.0, 0.6, -5.0}, Vec3{0.0, 0.0, 1.0}}, counts);
+        CHECK(near(c, (r0 + (1.0 - r0) * std::pow(0.2, 5.0)) * sky));
+    }
+    SECTION("inside the glass beyond the critical angle everything is reflected") {
+        // From (0, 0.9, 0) along +z the ray meets the surface 64° from its normal (> 41.8°).
+        s.image.max_depth = 2;
+        RayCounts counts;
+        shade(s, Ray{Vec3{0.0, 0.9, 0.0}, Vec3{0.0, 0.0, 1.0}}, counts);
+        CHECK(counts.reflection == 1);
+        CHECK(counts.refraction == 0);
+    }
+}
+
+TEST_CASE("shading: the Phong highlight peaks in the mirror direction", "[shading]") {
+    Scene s = empty_scene();
+    Material shiny = matte(Color{1.0, 0.0, 0.0}, 0.0);  // red, but the highlight is white
+    shiny.specular = 0.7;
+    shiny.shininess = 32.0;
+    add_shape(s, kFloor, add_material(s, shiny));
+    add_point_light(s, Vec3{-2.0, 4.0, 0.0}, 2.0);
+    const Vec3 eye{2.0, 4.0, 0.0};
+    auto look_at_floor = [&](Vec3 target) {
+        RayCounts counts;
+        return shade(s, Ray{eye, target - eye}, counts);
+    };
+
+    // At the origin the light's mirror direction points exactly at the eye.
+    const Color peak = look_at_floor(Vec3{0.0});
+    CHECK(near(peak, Color{0.7 * 2.0}));  // specular · intensity
+    for (Vec3 off : {Vec3{0.2, 0.0, 0.0}, Vec3{-0.2, 0.0, 0.0}, Vec3{0.0, 0.0, 0.2}}) {
+        CAPTURE(off.x, off.z);
+        CHECK(look_at_floor(off).r < peak.r);
+    }
+    SECTION("away from the peak it falls off as (r.v)^shininess") {
+        Vec3 p{0.5, 0.0, 0.0};
+        Vec3 r = glm::normalize(Vec3{2.5, 4.0, 0.0});  // the light's direction, mirrored
+        Vec3 v = glm::normalize(eye - p);
+        CHECK_THAT(look_at_floor(p).g,
+                   WithinAbs(0.7 * 2.0 * std::pow(glm::dot(r, v), 32.0), kExact));
+    }
+}
