@@ -44,3 +44,5 @@ add_executable(strahl
 )
 target_link_libraries(strahl PRIVATE strahl_core strahl_io CLI11::CLI11 fmt::fmt strahl_options)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
+# build/<preset>/strahl, where the README and the tools/ scripts expect it.
+set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
