@@ -32,17 +32,33 @@ target_include_directories(strahl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads PRIVATE strahl_options)
 target_compile_features(strahl_core PUBLIC cxx_std_20)
 
-add_library(strahl_io STATIC
-    io/image_io.cpp
-)
-target_link_libraries(strahl_io PUBLIC strahl_core PRIVATE OpenImageIO::OpenImageIO fmt::fmt strahl_options)
+# The output formats and the sRGB curve need no image library.
+add_library(strahl_image_formats STATIC io/image_formats.cpp)
+target_link_libraries(strahl_image_formats PUBLIC strahl_core PRIVATE strahl_options)
+
+# Image files through OpenImageIO, linked directly (tests, tools) ...
+add_library(strahl_io STATIC io/image_io.cpp)
+target_link_libraries(strahl_io PUBLIC strahl_core strahl_image_formats
+    PRIVATE OpenImageIO::OpenImageIO fmt::fmt strahl_options)
+set_target_properties(strahl_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(strahl_core strahl_image_formats PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ... or as a module the executable loads in the background (io/image_module.h), so loading
+# OpenImageIO's libraries does not hold up parsing and rendering.
+add_library(strahl_io_module MODULE io/image_module_entry.cpp)
+target_link_libraries(strahl_io_module PRIVATE strahl_io strahl_options)
+set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX lib
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
 
 add_executable(strahl
     app/main.cpp
     app/progress.cpp
     app/render_command.cpp
+    io/image_module.cpp
 )
-target_link_libraries(strahl PRIVATE strahl_core strahl_io CLI11::CLI11 fmt::fmt strahl_options)
+target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
+    ${CMAKE_DL_LIBS} strahl_options)
+add_dependencies(strahl strahl_io_module)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
 set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -9,17 +9,22 @@ target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
 
 add_executable(strahl_tests
     test_camera.cpp
+    test_cone.cpp
     test_cylinder.cpp
     test_diagnostics.cpp
     test_determinism.cpp
     test_lexer.cpp
+    test_nff.cpp
     test_optics.cpp
     test_parser.cpp
     test_plane.cpp
+    test_polygon.cpp
     test_reintersect.cpp
     test_sampling.cpp
     test_scene_builder.cpp
     test_shading.cpp
+    test_spd_counts.cpp
+    test_triangle.cpp
     test_sphere.cpp
 )
 target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)
@@ -30,6 +35,7 @@ catch_discover_tests(strahl_tests TEST_PREFIX "core: ")
 
 # Golden images and image files: these link OpenImageIO (each process loads ~270 libraries).
 add_executable(strahl_image_tests
+    test_camera_convention.cpp
     test_golden_images.cpp
     test_image_io.cpp
 )

@@ -348,12 +348,12 @@ TEST_CASE("load: file errors", "[builder]") {
         CHECK_FALSE(e.loc().valid());
     }
     try {
-        load_scene("model.nff");
+        load_scene("model.obj3");
         FAIL("no error");
     } catch (const InputError& e) {
         CHECK(e.diagnostic() ==
-              "model.nff: error: scene file 'model.nff' has the unsupported extension '.nff' "
-              "(supported: .scene)");
+              "model.obj3: error: scene file 'model.obj3' has the unsupported extension '.obj3' "
+              "(supported: .scene, .nff)");
     }
     TempDir dir;
     fs::create_directories(dir.path / "d.scene");

@@ -143,6 +143,29 @@ struct Builder {
     }
 };
 
+/// Packs the subtree under interior node `n` into Bvh::pairs; returns its index there.
+std::int32_t pack(Bvh& bvh, std::int32_t n) {
+    auto slot = static_cast<std::int32_t>(bvh.pairs.size());
+    bvh.pairs.emplace_back();
+    const BvhNode& node = bvh.nodes[static_cast<size_t>(n)];
+    std::int32_t children[2] = {n + 1, node.offset};
+    for (int c = 0; c < 2; ++c) {
+        const BvhNode& child = bvh.nodes[static_cast<size_t>(children[c])];
+        BvhPair& pair = bvh.pairs[static_cast<size_t>(slot)];
+        for (int a = 0; a < 3; ++a) {
+            pair.lo[a][c] = child.box.lo[a];
+            pair.hi[a][c] = child.box.hi[a];
+        }
+        pair.count[c] = child.count;
+        pair.index[c] = child.offset;
+        if (child.count == 0) {
+            std::int32_t packed = pack(bvh, children[c]);
+            bvh.pairs[static_cast<size_t>(slot)].index[c] = packed;
+        }
+    }
+    return slot;
+}
+
 }  // namespace
 
 Bvh build_bvh(const std::vector<Primitive>& primitives) {
@@ -162,6 +185,13 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
         bvh.order.reserve(items.size());
         Builder builder{items, bvh};
         bvh.depth = builder.build(0, items.size(), 0);
+        if (bvh.nodes[0].count == 0) {
+            bvh.pairs.reserve(bvh.nodes.size() / 2);
+            pack(bvh, 0);
+        }
+        bvh.shapes.reserve(bvh.order.size());
+        for (std::int32_t i : bvh.order)
+            bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     }
     bvh.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

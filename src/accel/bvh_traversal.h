@@ -2,62 +2,140 @@
 // scene-level queries (render/intersect.cpp) build on.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+
 #include "accel/bvh.h"
 #include "core/range.h"
 #include "core/ray.h"
 
 namespace strahl {
 
-/// The ray's reciprocal direction, computed once per ray for the slab tests.
+/// The ray's reciprocal direction and the order in which it meets each pair of slab planes,
+/// computed once per ray for the slab tests.
 struct RayBoxTest {
-    Vec3 origin;
-    Vec3 inv_dir;
+    double origin[3];
+    double inv_dir[3];
     bool negative[3];
 
-    explicit RayBoxTest(const Ray& ray)
-        : origin(ray.origin), inv_dir(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z) {
-        for (int a = 0; a < 3; ++a) negative[a] = ray.dir[a] < 0.0;
+    explicit RayBoxTest(const Ray& ray) {
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = ray.origin[a];
+            inv_dir[a] = 1.0 / ray.dir[a];
+            negative[a] = ray.dir[a] < 0.0;
+        }
     }
 
-    /// Whether the ray meets the box within [lo, hi]. Comparisons are written so that the NaN
-    /// of 0·inf (a ray in a box's face plane, parallel to it) leaves the interval unchanged.
-    bool hits(const Bounds& b, double lo, double hi) const {
+    /// Whether the ray meets the box within [lo, hi], and where it enters it. std::max and
+    /// std::min keep their first argument when the second is the NaN of 0·inf (a ray in a box's
+    /// face plane, parallel to it), so such an axis leaves the interval unchanged.
+    bool hits(const Bounds& b, double lo, double hi, double& t_enter) const {
+        const double* box_lo = &b.lo.x;
+        const double* box_hi = &b.hi.x;
         for (int a = 0; a < 3; ++a) {
-            double t0 = ((negative[a] ? b.hi[a] : b.lo[a]) - origin[a]) * inv_dir[a];
-            double t1 = ((negative[a] ? b.lo[a] : b.hi[a]) - origin[a]) * inv_dir[a];
+            double near = negative[a] ? box_hi[a] : box_lo[a];
+            double far = negative[a] ? box_lo[a] : box_hi[a];
+            double t0 = (near - origin[a]) * inv_dir[a];
             // Widen the far side by a few ulps so rounding never culls a box the ray touches
             // (pbrt's 1 + 2γ₃).
-            t1 *= 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
-            lo = t0 > lo ? t0 : lo;
-            hi = t1 < hi ? t1 : hi;
-            if (lo > hi) return false;
+            double t1 = (far - origin[a]) * inv_dir[a] * kFarWiden;
+            lo = std::max(lo, t0);
+            hi = std::min(hi, t1);
         }
-        return true;
+        t_enter = lo;
+        return lo <= hi;
+    }
+
+    static constexpr double kFarWiden = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
+};
+
+/// Both children of a BvhPair against the ray at once, in two SIMD lanes (GCC/Clang vector
+/// extensions; SSE2 on x86-64). Same rules as RayBoxTest::hits.
+struct RayPairTest {
+    using Lanes = double __attribute__((vector_size(16)));
+    Lanes origin[3];
+    Lanes inv_dir[3];
+    // Byte offsets into a BvhPair of the planes the ray meets first and last on each axis, so
+    // the loads need no branch.
+    std::size_t near_offset[3];
+    std::size_t far_offset[3];
+
+    explicit RayPairTest(const RayBoxTest& t) {
+        for (int a = 0; a < 3; ++a) {
+            origin[a] = Lanes{t.origin[a], t.origin[a]};
+            inv_dir[a] = Lanes{t.inv_dir[a], t.inv_dir[a]};
+            std::size_t lo = offsetof(BvhPair, lo) + sizeof(Lanes) * static_cast<std::size_t>(a);
+            std::size_t hi = offsetof(BvhPair, hi) + sizeof(Lanes) * static_cast<std::size_t>(a);
+            near_offset[a] = t.negative[a] ? hi : lo;
+            far_offset[a] = t.negative[a] ? lo : hi;
+        }
+    }
+
+    /// Bit c of the result is set when the ray meets child c within [lo, hi]; t_enter[c] is
+    /// where it enters.
+    int hits(const BvhPair& p, double lo, double hi, double t_enter[2]) const {
+        Lanes t_lo{lo, lo}, t_hi{hi, hi};
+        const char* base = reinterpret_cast<const char*>(&p);
+        for (int a = 0; a < 3; ++a) {
+            Lanes near, far;
+            __builtin_memcpy(&near, base + near_offset[a], sizeof near);
+            __builtin_memcpy(&far, base + far_offset[a], sizeof far);
+            Lanes t0 = (near - origin[a]) * inv_dir[a];
+            Lanes t1 = (far - origin[a]) * inv_dir[a] * RayBoxTest::kFarWiden;
+            // A NaN compares false and leaves the bound as it was.
+            t_lo = t0 > t_lo ? t0 : t_lo;
+            t_hi = t1 < t_hi ? t1 : t_hi;
+        }
+        t_enter[0] = t_lo[0];
+        t_enter[1] = t_lo[1];
+        return (t_lo[0] <= t_hi[0] ? 1 : 0) | (t_lo[1] <= t_hi[1] ? 2 : 0);
     }
 };
 
 /// Visits every leaf whose box the ray meets within `range`, nearer child first. `visit(first,
 /// count)` gets a leaf's slice of Bvh::order and returns false to stop the walk. `range` is
-/// re-read at every node, so a visitor that shrinks range.hi (closest hit) prunes the rest.
+/// re-read at every step, so a visitor that shrinks range.hi (closest hit) prunes the rest.
 template <class Visit>
 void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit) {
     if (bvh.nodes.empty()) return;
     RayBoxTest test(ray);
-    std::int32_t stack[128];
+    double t_root;
+    if (!test.hits(bvh.nodes[0].box, range.lo, range.hi, t_root)) return;
+    if (bvh.nodes[0].count > 0) {
+        visit(bvh.nodes[0].offset, bvh.nodes[0].count);
+        return;
+    }
+    RayPairTest pair_test(test);
+    // An entry is a pair of children to test (count 0) or a leaf to visit, with the distance
+    // where the ray enters it: one farther than the nearest hit found since is dropped.
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        double t_enter;
+    };
+    Entry stack[256];
     int top = 0;
-    stack[top++] = 0;
+    stack[top++] = {0, 0, t_root};
     while (top > 0) {
-        const BvhNode& node = bvh.nodes[static_cast<size_t>(stack[--top])];
-        if (!test.hits(node.box, range.lo, range.hi)) continue;
-        if (node.count > 0) {
-            if (!visit(node.offset, node.count)) return;
+        Entry e = stack[--top];
+        if (e.t_enter > range.hi) continue;
+        if (e.count > 0) {
+            if (!visit(e.index, e.count)) return;
             continue;
         }
-        std::int32_t first = static_cast<std::int32_t>(&node - bvh.nodes.data()) + 1;
-        std::int32_t second = node.offset;
-        if (test.negative[node.axis]) std::swap(first, second);
-        stack[top++] = second;
-        stack[top++] = first;
+        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
+        double t[2];
+        int mask = pair_test.hits(p, range.lo, range.hi, t);
+        if (mask == 3) {
+            // The nearer child goes on top, to be visited first.
+            int near = t[0] <= t[1] ? 0 : 1;
+            stack[top++] = {p.index[1 - near], p.count[1 - near], t[1 - near]};
+            stack[top++] = {p.index[near], p.count[near], t[near]};
+        } else if (mask != 0) {
+            int c = mask == 1 ? 0 : 1;
+            stack[top++] = {p.index[c], p.count[c], t[c]};
+        }
     }
 }
 

@@ -9,7 +9,8 @@
 #include "app/commands.h"
 #include "app/progress.h"
 #include "core/diag.h"
-#include "io/image_io.h"
+#include "io/image_formats.h"
+#include "io/image_module.h"
 #include "render/render.h"
 #include "scene/limits.h"
 #include "scene/load.h"
@@ -70,6 +71,8 @@ int run_render(const RenderArgs& args) {
     RenderOptions options;
     options.threads = args.threads;
     options.region = parse_region(args.region, image.width, image.height);
+    // The input is good: load the image library while the scene renders.
+    start_loading_image_module();
 
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };
@@ -77,7 +80,7 @@ int run_render(const RenderArgs& args) {
     bar.finish();
 
     auto write_start = std::chrono::steady_clock::now();
-    write_image(output, result.image);
+    write_image_via_module(output, result.image);
     double write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
 
@@ -99,9 +102,9 @@ int run_render(const RenderArgs& args) {
             "  refraction  {:>14}\n  total       {:>14}\n",
             c.camera, c.shadow, c.reflection, c.refraction, c.total());
         fmt::print(
-            "time\n  load        {:>10.3f} s\n  render      {:>10.3f} s\n  write       "
-            "{:>10.3f} s\n",
-            load_seconds, result.seconds, write_seconds);
+            "time\n  load        {:>10.3f} s\n  build       {:>10.3f} s\n"
+            "  render      {:>10.3f} s\n  write       {:>10.3f} s\n",
+            load_seconds, result.build_seconds, result.seconds, write_seconds);
         fmt::print("scene\n  primitives  {:>14}\n  lights      {:>14}\n  materials   {:>14}\n",
                    scene.primitives.size(), scene.lights.size(), scene.materials.size() - 1);
     }

@@ -115,7 +115,9 @@ bool capped_chord(const Cone& cone, const Ray& ray, Chord& out, bool& touch) {
     }
     if (lo > hi) return false;
     out = {lo, hi, plo, phi};
-    touch = (r.touch && has_roots && plo == Part::surface) ||
+    // A double root is a tangent only when a > 0; with a < 0 it is the apex of a line steeper
+    // than the side, which passes into the solid there.
+    touch = (r.touch && has_roots && f.a > 0.0 && plo == Part::surface) ||
             (hi - lo) * glm::length(ray.dir) <= kTouchRel * size_of(cone);
     return true;
 }

@@ -13,43 +13,13 @@
 #include <string_view>
 
 #include "core/diag.h"
+#include "io/image_formats.h"
 
 namespace strahl {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-struct FormatInfo {
-    std::string_view extension;
-    bool linear;  ///< float and linear (true) or 8-bit sRGB (false)
-};
-
-constexpr std::array kFormats{
-    FormatInfo{"png", false}, FormatInfo{"jpg", false},  FormatInfo{"jpeg", false},
-    FormatInfo{"tif", false}, FormatInfo{"tiff", false}, FormatInfo{"ppm", false},
-    FormatInfo{"bmp", false}, FormatInfo{"tga", false},  FormatInfo{"exr", true},
-    FormatInfo{"hdr", true},
-};
-
-const FormatInfo* find_format(const std::string& path) {
-    std::string ext = fs::path(path).extension().string();
-    if (!ext.empty()) ext.erase(0, 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    for (const FormatInfo& f : kFormats)
-        if (f.extension == ext) return &f;
-    return nullptr;
-}
-
-float srgb_from_linear(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float linear_from_srgb(float v) {
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
 
 /// The temporary name sits beside the target (so rename() cannot cross file systems) and
 /// keeps its extension (OpenImageIO picks the format by it).
@@ -61,28 +31,9 @@ fs::path temporary_path(const fs::path& target) {
 
 }  // namespace
 
-unsigned char encode_srgb8(float linear) {
-    return static_cast<unsigned char>(std::lround(255.0f * srgb_from_linear(linear)));
-}
-
-std::string supported_output_formats() {
-    std::string list;
-    for (const FormatInfo& f : kFormats) {
-        if (!list.empty()) list += ' ';
-        list += f.extension;
-    }
-    return list;
-}
-
-void check_output_path(const std::string& path) {
-    if (!find_format(path))
-        throw InputError(fmt::format("cannot write '{}': unknown image format (use one of: {})",
-                                     path, supported_output_formats()));
-}
-
 void write_image(const std::string& path, const Image& image) {
+    check_output_path(path);
     const FormatInfo* format = find_format(path);
-    if (!format) check_output_path(path);
 
     OIIO::ImageSpec spec(image.width, image.height, 3,
                          format->linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);

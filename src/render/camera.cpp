@@ -17,9 +17,6 @@ CameraRig make_camera_rig(const Camera& camera, int width, int height) {
     double aspect = static_cast<double>(width) / static_cast<double>(height);
     if (camera.projection == Projection::perspective) {
         rig.half_height = std::tan(0.5 * radians(camera.fov));
-        // The outer pixel centres sit at 1 - 1/height of the half-extent.
-        if (camera.fov_spans_pixel_centers && height > 1)
-            rig.half_height /= 1.0 - 1.0 / static_cast<double>(height);
         rig.half_width = rig.half_height * aspect;
     } else {
         rig.half_width = 0.5 * camera.view_width;

@@ -9,35 +9,36 @@ namespace strahl {
 
 namespace {
 
-/// Calls `fn(index)` for every primitive that may meet the ray within `range`: those in the
-/// BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. `fn`
+/// Calls `fn(index, shape)` for every primitive that may meet the ray within `range`: those in
+/// the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. `fn`
 /// returns false to stop.
 template <class Fn>
 void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range,
                     Fn&& fn) {
+    const auto& prims = scene.primitives;
     if (!bvh) {
-        for (size_t i = 0; i < scene.primitives.size(); ++i)
-            if (!fn(static_cast<std::int32_t>(i))) return;
+        for (size_t i = 0; i < prims.size(); ++i)
+            if (!fn(static_cast<std::int32_t>(i), prims[i].shape)) return;
         return;
     }
     bool go_on = true;
     traverse(*bvh, ray, range, [&](std::int32_t first, int count) {
-        for (std::int32_t k = first; k < first + count; ++k)
-            if (!fn(bvh->order[static_cast<size_t>(k)])) return go_on = false;
+        for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
+            if (!fn(bvh->order[k], bvh->shapes[k])) return go_on = false;
         return true;
     });
     if (!go_on) return;
     for (std::int32_t i : bvh->unbounded)
-        if (!fn(i)) return;
+        if (!fn(i, prims[static_cast<size_t>(i)].shape)) return;
 }
 
 }  // namespace
 
 std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     std::optional<Hit> best;
-    for_candidates(scene, bvh, ray, range, [&](std::int32_t i) {
+    for_candidates(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
         // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
-        if (auto hit = first_hit(scene.primitives[static_cast<size_t>(i)].shape, ray, range)) {
+        if (auto hit = first_hit(shape, ray, range)) {
             range.hi = hit->t;
             best = *hit;
             best->prim = i;
@@ -50,15 +51,16 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     double passed = 1.0;
     CrossingList crossings_buffer;
-    for_candidates(scene, bvh, ray, range, [&](std::int32_t i) {
-        const Primitive& prim = scene.primitives[static_cast<size_t>(i)];
-        const Material& m = scene.materials[static_cast<size_t>(prim.material)];
+    for_candidates(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
+        if (!first_hit(shape, ray, range)) return true;
+        const Material& m =
+            scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
         if (m.transparency <= 0.0) {
-            if (first_hit(prim.shape, ray, range)) passed = 0.0;
-            return passed > 0.0;
+            passed = 0.0;
+            return false;
         }
         crossings_buffer.clear();
-        crossings(prim.shape, ray, crossings_buffer);
+        crossings(shape, ray, crossings_buffer);
         for (const Crossing& c : crossings_buffer)
             if (c.kind != CrossingKind::touch && range.surrounds(c.t)) passed *= m.transparency;
         return true;
@@ -68,9 +70,9 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
 
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
-    for_candidates(scene, bvh, line, Range::universe(), [&](std::int32_t i) {
+    for_candidates(scene, bvh, line, Range::universe(), [&](std::int32_t i, const Shape& shape) {
         size_t first = out.size();
-        crossings(scene.primitives[static_cast<size_t>(i)].shape, line, out);
+        crossings(shape, line, out);
         for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
         return true;
     });

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "scene/builder.h"
+#include "scene/nff_reader.h"
 #include "scene/parser.h"
 
 namespace strahl {
@@ -17,7 +18,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSupported = ".scene";
+constexpr const char* kSupported = ".scene, .nff";
+
+enum class Format { native, nff };
 
 /// The whole file, or nothing with `reason` set to the system's explanation.
 std::optional<std::string> read_file(const std::string& path, std::string& reason) {
@@ -43,10 +46,12 @@ std::optional<std::string> read_file(const std::string& path, std::string& reaso
     return text;
 }
 
-/// Only ".scene" for now; NFF will be the second reader.
-void check_extension(const std::string& path, bool allow_none) {
+/// The reader a file's extension asks for (case-insensitive).
+Format check_extension(const std::string& path, bool allow_none) {
     std::string ext = fs::path(path).extension().string();
-    if (ext == ".scene" || (allow_none && ext.empty())) return;
+    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".scene" || (allow_none && ext.empty())) return Format::native;
+    if (ext == ".nff") return Format::nff;
     std::string what =
         ext.empty() ? "has no extension" : "has the unsupported extension '" + ext + "'";
     throw InputError(SourceLoc{path, 0, 0},
@@ -62,26 +67,27 @@ syntax::File read_include(const std::string& path, const SourceLoc& include_loc)
     return parse_text(*text, path);
 }
 
-Scene build(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
+Scene build(Format format, std::string_view text, const std::string& name,
+            std::vector<std::string>* warnings) {
+    if (format == Format::nff) return read_nff(text, name, warnings);
     return build_scene(parse_text(text, name), read_include, warnings);
 }
 
 }  // namespace
 
 Scene load_scene(const std::string& path, std::vector<std::string>* warnings) {
-    check_extension(path, false);
+    Format format = check_extension(path, false);
     std::string reason;
     std::optional<std::string> text = read_file(path, reason);
     if (!text) {
         throw InputError(SourceLoc{path, 0, 0}, "cannot open scene file '" + path + "': " + reason);
     }
-    return build(*text, path, warnings);
+    return build(format, *text, path, warnings);
 }
 
 Scene load_scene_from_string(std::string_view text, const std::string& name,
                              std::vector<std::string>* warnings) {
-    check_extension(name, true);
-    return build(text, name, warnings);
+    return build(check_extension(name, true), text, name, warnings);
 }
 
 }  // namespace strahl

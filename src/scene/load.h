@@ -10,10 +10,10 @@
 
 namespace strahl {
 
-/// Reads a scene file, choosing the reader by extension (".scene" now; NFF comes later — any
-/// other extension is an InputError naming the supported ones). Throws InputError (bad input:
-/// syntax, values, missing/unreadable file — the message for a missing file is
-/// "cannot open scene file 'X': No such file or directory" with loc.file = the path and no
+/// Reads a scene file, choosing the reader by extension: ".scene" (strahl's format) or ".nff"
+/// (Eric Haines' Neutral File Format); any other extension is an InputError naming these. Throws
+/// InputError (bad input: syntax, values, missing/unreadable file — the message for a missing file
+/// is "cannot open scene file 'X': No such file or directory" with loc.file = the path and no
 /// line). Warnings (e.g. a material never used) are appended to *warnings as full
 /// "file:line:col: warning: ..." strings if warnings != nullptr.
 Scene load_scene(const std::string& path, std::vector<std::string>* warnings = nullptr);

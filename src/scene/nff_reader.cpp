@@ -147,10 +147,9 @@ private:
         scene_.image.height = count("the y resolution", 1, limits::kMaxImageSide);
         if (!(angle > 0.0 && angle <= limits::kMaxFov))
             throw InputError(angle_loc, "angle must be greater than 0 and at most 179 degrees");
+        // The angle spans the image from edge to edge, as SPD's own POV-Ray export writes it
+        // (SPD's 513 corner rays for 512 pixels reach the edges too).
         cam.fov = angle;
-        // NFF's angle spans the centres of the outer pixel rows (SPD shoots rays at pixel
-        // corners, one more than pixels): see render/camera.h.
-        cam.fov_spans_pixel_centers = true;
         Vec3 dir = cam.look_at - cam.eye;
         if (glm::length(dir) == 0.0) throw InputError(at_loc, "'from' and 'at' are the same point");
         if (glm::length(glm::cross(dir, cam.up)) <=
@@ -207,9 +206,10 @@ private:
         const Token& rb_token = peek();
         double rb = number("the base radius");
         Vec3 apex = vec3("a number (apex x y z)");
+        const Token& ra_token = peek();
         double ra = number("the apex radius");
         if (rb < 0.0 || ra < 0.0)
-            throw InputError(rb_token.loc,
+            throw InputError(rb < 0.0 ? rb_token.loc : ra_token.loc,
                              "negative radii (cones seen only from inside) are not supported");
         if (rb == 0.0 && ra == 0.0) throw InputError(rb_token.loc, "both radii are zero");
         if (glm::length(apex - base) == 0.0)

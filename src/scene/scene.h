@@ -31,10 +31,7 @@ struct Camera {
     Vec3 eye{0.0, 0.0, -5.0};
     Vec3 look_at{0.0};
     Vec3 up{0.0, 1.0, 0.0};
-    double fov = 45.0;  ///< perspective: vertical field of view in degrees
-    /// NFF's convention: `fov` spans the centres of the top and bottom pixel rows rather than
-    /// the image's edges (SPD shoots one ray per pixel corner, 513 for 512 pixels).
-    bool fov_spans_pixel_centers = false;
+    double fov = 45.0;         ///< perspective: vertical field of view in degrees
     double view_width = 10.0;  ///< orthographic: width of the view in scene units
 };
 

@@ -1,0 +1,31 @@
+// The image formats strahl writes and how their pixels are encoded. Needs no image library, so
+// the command line can check an output path before any work, without loading OpenImageIO.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace strahl {
+
+struct FormatInfo {
+    std::string_view extension;  ///< lower case, without the dot
+    bool linear;                 ///< float and linear (true) or 8-bit sRGB (false)
+};
+
+/// The format a path's extension names (case-insensitive), or nullptr.
+const FormatInfo* find_format(const std::string& path);
+
+/// Throws InputError unless the path's extension names a format we write (checked before any
+/// rendering, so a bad -o costs nothing and creates nothing).
+void check_output_path(const std::string& path);
+
+/// The formats strahl writes, for --help: "png jpg jpeg tif tiff ppm bmp tga exr hdr".
+std::string supported_output_formats();
+
+/// The 8-bit value strahl writes for a linear value: round(255 · sRGB(clamp(v, 0, 1))).
+unsigned char encode_srgb8(float linear);
+/// The sRGB transfer curve and its inverse, on [0, 1].
+float srgb_from_linear(float v);
+float linear_from_srgb(float v);
+
+}  // namespace strahl

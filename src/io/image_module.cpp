@@ -1,0 +1,76 @@
+// Loading libstrahl-io.so on a background thread with dlopen.
+#include "io/image_module.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <mutex>
+#include <thread>
+
+#include "core/diag.h"
+
+namespace strahl {
+
+namespace {
+
+using WriteFn = int (*)(const char*, const Image*, char*, std::size_t);
+
+constexpr const char* kModuleName = "libstrahl-io.so";
+
+struct Loader {
+    std::once_flag started;
+    std::thread thread;
+    void* handle = nullptr;
+    std::string error;
+
+    ~Loader() {
+        if (thread.joinable()) thread.join();
+    }
+};
+
+Loader& loader() {
+    static Loader instance;
+    return instance;
+}
+
+/// The module sits beside the executable (the build puts both in build/<preset>/).
+std::string module_path() {
+    std::error_code ec;
+    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return kModuleName;
+    return (exe.parent_path() / kModuleName).string();
+}
+
+void load() {
+    Loader& l = loader();
+    std::string path = module_path();
+    // RTLD_NOW: do all the symbol binding here, on this thread, not later on the main one.
+    l.handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!l.handle) {
+        const char* why = dlerror();
+        l.error = "cannot load the image module '" + path + "': " + (why ? why : "unknown error");
+    }
+}
+
+}  // namespace
+
+void start_loading_image_module() {
+    Loader& l = loader();
+    std::call_once(l.started, [&] { l.thread = std::thread(load); });
+}
+
+void write_image_via_module(const std::string& path, const Image& image) {
+    start_loading_image_module();
+    Loader& l = loader();
+    if (l.thread.joinable()) l.thread.join();
+    if (!l.handle) throw RuntimeFailure(l.error);
+    auto write = reinterpret_cast<WriteFn>(dlsym(l.handle, "strahl_io_write_image"));
+    if (!write) throw RuntimeFailure("the image module has no strahl_io_write_image");
+    char error[1024] = {};
+    int code = write(path.c_str(), &image, error, sizeof error);
+    if (code == 2) throw InputError(error);
+    if (code != 0) throw RuntimeFailure(error);
+}
+
+}  // namespace strahl
