@@ -45,8 +45,8 @@ TEST_CASE("the camera matches POV-Ray's on balls-s3 without its backdrop", "[spd
             pov.getpixel(x, y, px, 3);
             bool sky_pov = true;
             for (int c = 0; c < 3; ++c)
-                sky_pov &= std::abs(static_cast<int>(px[c] * 255.0f + 0.5f) - kSkyRgb[c]) <=
-                           kSkyTolerance;
+                sky_pov &=
+                    std::abs(static_cast<int>(px[c] * 255.0f + 0.5f) - kSkyRgb[c]) <= kSkyTolerance;
             Ray ray = camera_ray(rig, x + 0.5, y + 0.5);
             bool sky_strahl = !closest_hit(scene, &bvh, ray, Range::forward());
             agree += sky_pov == sky_strahl;

@@ -19,8 +19,8 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-constexpr double kExact = 1e-12;     // answers that are exact up to a few roundings
-constexpr double kBoundsTol = 1e-6;  // a 3600-point rim sample is this close to the true extent
+constexpr double kExact = 1e-12;      // answers that are exact up to a few roundings
+constexpr double kBoundsTol = 1e-6;   // a 3600-point rim sample is this close to the true extent
 constexpr double kNearDouble = 1e-9;  // roots of a nearly double quadratic lose half their digits
 
 // Frustum on the z axis: radius 2 at z = 0 narrowing to 1 at z = 2, so r(h) = 2 - h/2.
@@ -118,14 +118,13 @@ TEST_CASE("cone: the slanted side's normal matches the profile's normal", "[cone
     CHECK_THAT(distance(normal, Vec3{2.0, 0.0, 1.0} / std::sqrt(5.0)), WithinAbs(0.0, kExact));
     CHECK_THAT(distance(point, Vec3{1.5, 0.0, 1.0}), WithinAbs(0.0, kExact));
 
-    SECTION("pointed cone at 45°: (radial + z)/sqrt 2") {
+    SECTION("pointed cone at 45 degrees: (radial + z)/sqrt 2") {
         Ray across{Vec3{0.0, -3.0, 0.5}, Vec3{0.0, 1.0, 0.0}};
         auto h = first_hit(kPointed, across, Range::forward());
         REQUIRE(h);
         CHECK_THAT(h->t, WithinAbs(2.5, kExact));
         surface_at(kPointed, across.at(h->t), h->part, point, normal);
-        CHECK_THAT(distance(normal, Vec3{0.0, -1.0, 1.0} / std::sqrt(2.0)),
-                   WithinAbs(0.0, kExact));
+        CHECK_THAT(distance(normal, Vec3{0.0, -1.0, 1.0} / std::sqrt(2.0)), WithinAbs(0.0, kExact));
     }
     SECTION("an oblique cone, all round the side") {
         // Why: the normal must tilt along the axis by the slope, whatever the axis is.
@@ -262,7 +261,7 @@ TEST_CASE("cone: lines through the apex of a pointed cone", "[cone]") {
         CHECK(x[0].kind == CrossingKind::touch);
         CHECK_THAT(x[0].t, WithinAbs(5.0, kExact));
     }
-    SECTION("shallower than the 45° side: outside on both sides of the apex, a touch") {
+    SECTION("shallower than the 45 degree side: outside on both sides of the apex, a touch") {
         Ray line{apex - 4.0 * Vec3{1.0, 0.0, -0.5}, Vec3{1.0, 0.0, -0.5}};
         CHECK_FALSE(first_hit(kPointed, line, Range::universe()));
         CrossingList x = crossings_of(kPointed, line);
@@ -599,7 +598,7 @@ Expected expected_next(const Cone& c, const Vec3& p, Part part, const Vec3& n, c
     bool at_top = std::abs(hq - c.height) < kEdgeRel * size;
     bool at_side = std::abs(rho_q - rq) < kEdgeRel * size;
     if (at_side == (at_base || at_top) || rho_q < kEdgeRel * size) return {};  // a rim, apex
-    if (!c.capped && !at_side) return {true, false, 0.0, Part::surface};  // out of an open end
+    if (!c.capped && !at_side) return {true, false, 0.0, Part::surface};       // out of an open end
     return {true, true, t, at_side ? Part::surface : at_base ? Part::cap_base : Part::cap_top};
 }
 
@@ -717,11 +716,10 @@ void check_cones(bool capped) {
     for (int s = 0; s < static_cast<int>(std::size(kScales)); ++s) {
         for (bool far : {false, true}) {
             Tally t = run_case(capped, s, far);
-            INFO((capped ? "capped" : "open") << " cone, size " << kScales[s]
-                                              << (far ? ", far away" : ", near") << ": "
-                                              << t.samples << " rays, " << t.judged
-                                              << " judged, " << t.inward << " inward, "
-                                              << t.from_caps << " from caps");
+            INFO((capped ? "capped" : "open")
+                 << " cone, size " << kScales[s] << (far ? ", far away" : ", near") << ": "
+                 << t.samples << " rays, " << t.judged << " judged, " << t.inward << " inward, "
+                 << t.from_caps << " from caps");
             INFO(t.first_failure);
             CHECK(t.samples == kRaysPerCase);
             CHECK(t.rehits == 0);

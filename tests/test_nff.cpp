@@ -47,9 +47,9 @@ std::string read_error(const std::string& text) {
 
 template <class T>
 int count_of(const Scene& s) {
-    return static_cast<int>(std::count_if(s.primitives.begin(), s.primitives.end(), [](const auto& p) {
-        return std::holds_alternative<T>(p.shape);
-    }));
+    return static_cast<int>(
+        std::count_if(s.primitives.begin(), s.primitives.end(),
+                      [](const auto& p) { return std::holds_alternative<T>(p.shape); }));
 }
 
 const Material& material_of(const Scene& s, size_t prim) {
@@ -98,8 +98,8 @@ TEST_CASE("nff: the viewpoint sets the camera and the image size", "[nff]") {
     CHECK(s.lights.empty());
 
     SECTION("the keywords may share lines: NFF is read by tokens") {
-        Scene one_line = read(
-            "v from 2.1 1.3 1.7 at 0 0 0 up 0 0 1 angle 45 hither 0.01 resolution 320 200");
+        Scene one_line =
+            read("v from 2.1 1.3 1.7 at 0 0 0 up 0 0 1 angle 45 hither 0.01 resolution 320 200");
         CHECK(one_line.camera.eye == s.camera.eye);
         CHECK(one_line.camera.fov == s.camera.fov);
         CHECK(one_line.image.width == 320);
@@ -160,9 +160,9 @@ TEST_CASE("nff: f maps onto the Whitted material", "[nff]") {
 
     const Material& opaque = material_of(s, 1);
     CHECK(opaque.color == Color{1.0, 0.9, 0.7});
-    CHECK(opaque.diffuse == 0.5);      // Kd
-    CHECK(opaque.specular == 0.25);    // Ks is the highlight weight ...
-    CHECK(opaque.reflect == 0.25);     // ... and the mirror weight
+    CHECK(opaque.diffuse == 0.5);    // Kd
+    CHECK(opaque.specular == 0.25);  // Ks is the highlight weight ...
+    CHECK(opaque.reflect == 0.25);   // ... and the mirror weight
     CHECK(opaque.shininess == 3.0827);
     CHECK(opaque.transparency == 0.0);
     CHECK(opaque.ior == Material{}.ior);  // ior 0 with T = 0 is ignored
@@ -292,10 +292,10 @@ TEST_CASE("nff: polygons become triangles or polygons", "[nff]") {
 TEST_CASE("nff: degenerate polygons are skipped with one warning", "[nff]") {
     std::vector<std::string> warnings;
     Scene s = read(kView +
-                       "p 3\n0 0 0\n1 1 1\n2 2 2\n"            // collinear triangle
+                       "p 3\n0 0 0\n1 1 1\n2 2 2\n"                     // collinear triangle
                        "pp 3\n0 0 0 0 0 1\n0 0 0 0 0 1\n1 0 0 0 0 1\n"  // repeated vertex
-                       "p 4\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n"     // collinear quad
-                       "p 3\n0 0 0\n1 0 0\n0 1 0\n",          // a good one
+                       "p 4\n0 0 0\n1 0 0\n2 0 0\n3 0 0\n"              // collinear quad
+                       "p 3\n0 0 0\n1 0 0\n0 1 0\n",                    // a good one
                    &warnings);
     REQUIRE(s.primitives.size() == 1);
     CHECK(std::holds_alternative<Triangle>(s.primitives[0].shape));
@@ -335,8 +335,9 @@ TEST_CASE("nff: a few errors spelled out", "[nff]") {
     CHECK(read_error(kView + "  f 1 1 1 1 0 1 1 11\n") ==
           "t.nff:8:19: error: ior must be greater than 0 and at most 10 when T > 0, got 11");
     CHECK(read_error(kView + "s 0 0 0 1e13\n") == "t.nff:8:9: error: number '1e13' is too large");
-    CHECK(read_error(kView + "{\n") == "t.nff:8:1: error: expected an NFF keyword (v b l f c s p "
-                                       "pp), found '{'");
+    CHECK(read_error(kView + "{\n") ==
+          "t.nff:8:1: error: expected an NFF keyword (v b l f c s p "
+          "pp), found '{'");
 }
 
 TEST_CASE("nff: every bad file gives its expected message", "[nff]") {
@@ -396,13 +397,15 @@ TEST_CASE("nff: the SPD scenes load with the right primitives", "[nff][spd]") {
         CHECK(count_of<Plane>(s) == 0);
         CHECK(static_cast<int>(s.primitives.size()) == e.spheres + e.cylinders + e.polygons);
         REQUIRE(s.lights.size() == 3);
-        for (const Light& l : s.lights) CHECK_THAT(l.intensity, WithinAbs(std::sqrt(3.0) / 6.0, kExact));
+        for (const Light& l : s.lights)
+            CHECK_THAT(l.intensity, WithinAbs(std::sqrt(3.0) / 6.0, kExact));
         CHECK(s.image.width == 512);
         CHECK(s.image.height == 512);
         CHECK(s.image.background == Color{0.078, 0.361, 0.753});
         CHECK(s.camera.fov == 45.0);
         // Every c in rings is an open cylinder (equal radii, no caps).
         for (const Primitive& p : s.primitives)
-            if (const auto* c = std::get_if<Cylinder>(&p.shape)) CHECK(c->kind == CylinderKind::open);
+            if (const auto* c = std::get_if<Cylinder>(&p.shape))
+                CHECK(c->kind == CylinderKind::open);
     }
 }

@@ -14,7 +14,7 @@ using Catch::Matchers::WithinAbs;
 
 namespace {
 
-constexpr double kExact = 1e-12;     // answers that are exact up to a few roundings
+constexpr double kExact = 1e-12;      // answers that are exact up to a few roundings
 constexpr double kOutlineGap = 1e-9;  // points this near the outline are not judged
 
 /// The polygon with 2D outline `xy` placed in the plane through `origin` spanned by the
@@ -119,9 +119,9 @@ TEST_CASE("polygon: a convex square is hit inside and missed outside", "[polygon
 
 TEST_CASE("polygon: a concave L misses in its notch", "[polygon]") {
     Polygon l = make_polygon(in_xy(kL));
-    CHECK(hits(l, down_at(0.5, 0.5)));  // the corner square
-    CHECK(hits(l, down_at(2.5, 0.5)));  // along the x arm
-    CHECK(hits(l, down_at(0.5, 2.5)));  // along the y arm
+    CHECK(hits(l, down_at(0.5, 0.5)));        // the corner square
+    CHECK(hits(l, down_at(2.5, 0.5)));        // along the x arm
+    CHECK(hits(l, down_at(0.5, 2.5)));        // along the y arm
     CHECK_FALSE(hits(l, down_at(2.0, 2.0)));  // the notch
     CHECK_FALSE(hits(l, down_at(1.1, 1.1)));  // just inside the notch corner
     CHECK(hits(l, down_at(0.9, 0.9)));        // just outside it
@@ -140,8 +140,8 @@ TEST_CASE("polygon: a five-pointed star misses between its arms", "[polygon]") {
     }
     Polygon s = make_polygon(in_xy(star));
     CHECK(s.normal == Vec3{0.0, 0.0, 1.0});
-    CHECK(hits(s, down_at(0.0, 0.0)));   // the centre
-    CHECK(hits(s, down_at(0.0, 0.9)));   // near the top tip
+    CHECK(hits(s, down_at(0.0, 0.0)));  // the centre
+    CHECK(hits(s, down_at(0.0, 0.9)));  // near the top tip
     CHECK_FALSE(hits(s, down_at(0.0, 1.05)));
     // Along the direction of an inner corner, beyond it: between two arms.
     double a = 0.5 * kPi + kPi / 5.0;
@@ -195,13 +195,13 @@ TEST_CASE("polygon: a 144-vertex gear agrees with a winding-number test", "[poly
 }
 
 TEST_CASE("polygon: the Newell normal follows the right-hand rule", "[polygon]") {
-    SECTION("counter-clockwise seen from +z faces +z; reversed faces -z") {
+    SECTION("counter-clockwise seen from +z faces +z, reversed faces -z") {
         std::vector<Vec2> sq{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
         CHECK(make_polygon(in_xy(sq)).normal == Vec3{0.0, 0.0, 1.0});
         std::vector<Vec2> rev(sq.rbegin(), sq.rend());
         CHECK(make_polygon(in_xy(rev)).normal == Vec3{0.0, 0.0, -1.0});
     }
-    SECTION("an oblique plane: u × v for a counter-clockwise outline in (u, v)") {
+    SECTION("an oblique plane: u x v for a counter-clockwise outline in (u, v)") {
         Vec3 u = glm::normalize(Vec3{1.0, 2.0, -1.0});
         Vec3 v = glm::normalize(glm::cross(Vec3{0.0, 0.0, 1.0}, u));
         Polygon p = make_polygon(place(kL, Vec3{5.0, 5.0, 5.0}, u, v));
@@ -245,8 +245,7 @@ TEST_CASE("polygon: crossings are marked by the side the line comes from", "[pol
         crossings(l, Ray{Vec3{0.5, 0.5, 2.0}, Vec3{0.0, 0.0, 1.0}}, x);
         REQUIRE(x.size() == 1);
         CHECK_THAT(x[0].t, WithinAbs(-2.0, kExact));
-        CHECK_FALSE(first_hit(l, Ray{Vec3{0.5, 0.5, 2.0}, Vec3{0.0, 0.0, 1.0}},
-                              Range::forward()));
+        CHECK_FALSE(first_hit(l, Ray{Vec3{0.5, 0.5, 2.0}, Vec3{0.0, 0.0, 1.0}}, Range::forward()));
     }
     SECTION("no crossing in the notch") {
         x.clear();
@@ -300,8 +299,8 @@ TEST_CASE("polygon: rays through shared vertices and axis-parallel shared edges 
         CHECK(hits(first, down_at(0.0, 0.0)));
         CHECK_FALSE(hits(first, down_at(1.0, 1.0)));
         int corners = 0;
-        for (auto [x, y] : {std::pair{0.0, 0.0}, std::pair{1.0, 0.0}, std::pair{1.0, 1.0},
-                            std::pair{0.0, 1.0}})
+        for (auto [x, y] :
+             {std::pair{0.0, 0.0}, std::pair{1.0, 0.0}, std::pair{1.0, 1.0}, std::pair{0.0, 1.0}})
             corners += hits(first, down_at(x, y)) ? 1 : 0;
         CHECK(corners == 1);
     }
@@ -317,4 +316,26 @@ TEST_CASE("polygon: rays through shared vertices and axis-parallel shared edges 
         }
         CHECK_FALSE(hits(l, down_at(1.0, 1.0)));  // the reflex corner goes to the notch
     }
+}
+
+TEST_CASE("polygon: rays through a slanted shared edge hit exactly one of the two", "[polygon]") {
+    // Two coplanar quadrilaterals sharing the edge from (0,0) to (1,3): a ray aimed at any
+    // point of it must land in one polygon, never in both and never in neither.
+    Polygon left = make_polygon({{-2, 0, 0}, {0, 0, 0}, {1, 3, 0}, {-2, 3, 0}});
+    Polygon right = make_polygon({{0, 0, 0}, {3, 0, 0}, {3, 3, 0}, {1, 3, 0}});
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(0.01, 0.99);
+    int both = 0, neither = 0;
+    for (int i = 0; i < 100000; ++i) {
+        double s = u(rng);
+        Vec3 target{s, 3 * s, 0};
+        Ray ray{Vec3{u(rng) - 0.5, u(rng) - 0.5, 5.0}, Vec3{0.0}};
+        ray.dir = target - ray.origin;
+        bool a = first_hit(left, ray, Range::forward()).has_value();
+        bool b = first_hit(right, ray, Range::forward()).has_value();
+        both += a && b;
+        neither += !a && !b;
+    }
+    CHECK(both == 0);
+    CHECK(neither == 0);
 }

@@ -56,8 +56,9 @@ struct Mesh {
         std::vector<std::pair<int, int>> e;
         for (const auto& f : faces)
             for (int k = 0; k < 3; ++k)
-                e.emplace_back(std::min(f[static_cast<size_t>(k)], f[static_cast<size_t>((k + 1) % 3)]),
-                               std::max(f[static_cast<size_t>(k)], f[static_cast<size_t>((k + 1) % 3)]));
+                e.emplace_back(
+                    std::min(f[static_cast<size_t>(k)], f[static_cast<size_t>((k + 1) % 3)]),
+                    std::max(f[static_cast<size_t>(k)], f[static_cast<size_t>((k + 1) % 3)]));
         std::sort(e.begin(), e.end());
         e.erase(std::unique(e.begin(), e.end()), e.end());
         return e;
@@ -185,7 +186,7 @@ std::pair<double, double> convex_chord(const Mesh& m, const Ray& line) {
 
 struct MeshTally {
     int lines = 0, interior = 0, grazing = 0, unjudged = 0;
-    int double_reports = 0;  // lines where one event was reported by more than one triangle
+    int double_reports = 0;  // lines with more raw crossings than merged events
     int failures = 0;
     std::string first_failure;
 };
@@ -395,7 +396,7 @@ TEST_CASE("triangle: surface_at, bounds and area", "[triangle]") {
     Bounds b = bounds(t);
     CHECK(b.lo == Vec3{0.0});
     CHECK(b.hi == Vec3{1.0});
-    CHECK_THAT(double_area(t), WithinAbs(std::sqrt(3.0), kExact));  // twice sqrt(3)/2
+    CHECK_THAT(double_area(t), WithinAbs(std::sqrt(3.0), kExact));         // twice sqrt(3)/2
     CHECK(double_area(Triangle{Vec3{0.0}, Vec3{1.0}, Vec3{2.0}}) == 0.0);  // collinear
     CHECK_FALSE(is_solid(Shape{t}));
     CHECK(std::string(shape_name(Shape{t})) == "triangle");
@@ -412,7 +413,7 @@ TEST_CASE("triangle: shading normals interpolate the vertex normals", "[triangle
         CHECK_THAT(distance(shading_normal(t, t.v1), t.n1), WithinAbs(0.0, kExact));
         CHECK_THAT(distance(shading_normal(t, t.v2), t.n2), WithinAbs(0.0, kExact));
     }
-    SECTION("at the centroid, the normalised mean; at an edge midpoint, of its two ends") {
+    SECTION("at the centroid the normalised mean, at an edge midpoint that of its two ends") {
         Vec3 centroid = (t.v0 + t.v1 + t.v2) / 3.0;
         CHECK_THAT(distance(shading_normal(t, centroid), glm::normalize(t.n0 + t.n1 + t.n2)),
                    WithinAbs(0.0, kExact));
@@ -428,8 +429,7 @@ TEST_CASE("triangle: shading normals interpolate the vertex normals", "[triangle
     }
     SECTION("without vertex normals, the geometric normal") {
         CHECK(shading_normal(kTri, Vec3{0.5, 0.5, 0.0}) == Vec3{0.0, 0.0, 1.0});
-        CHECK(shading_normal(Shape{kTri}, Vec3{0.5}, Vec3{0.0, 0.0, 1.0}) ==
-              Vec3{0.0, 0.0, 1.0});
+        CHECK(shading_normal(Shape{kTri}, Vec3{0.5}, Vec3{0.0, 0.0, 1.0}) == Vec3{0.0, 0.0, 1.0});
     }
     SECTION("through the Shape variant it is turned to the geometric normal's side") {
         // Why: vertex normals written against the winding must not shade the back face.
@@ -510,13 +510,11 @@ TEST_CASE("triangle mesh: exact hits on a shared edge are reported by both trian
     }
 }
 
-TEST_CASE("triangle mesh: lines through the cube's edges and corners do not leak",
-          "[triangle]") {
+TEST_CASE("triangle mesh: lines through the cube's edges and corners do not leak", "[triangle]") {
     MeshTally t = shoot_at_edges_and_vertices(unit_cube(), 11, 64);
     INFO(t.lines << " lines: " << t.interior << " interior, " << t.grazing << " grazing, "
                  << t.unjudged << " unjudged, " << t.double_reports << " with double reports");
     INFO(t.first_failure);
-    WARN("TMP " << t.lines << " " << t.interior << " " << t.grazing << " " << t.unjudged << " " << t.double_reports);
     CHECK(t.failures == 0);
     // Guard the test: most lines are judged, and both kinds occur.
     CHECK(t.unjudged * 100 <= t.lines);
@@ -530,7 +528,6 @@ TEST_CASE("triangle mesh: lines through an icosphere's edges and vertices do not
     INFO(t.lines << " lines: " << t.interior << " interior, " << t.grazing << " grazing, "
                  << t.unjudged << " unjudged, " << t.double_reports << " with double reports");
     INFO(t.first_failure);
-    WARN("TMP " << t.lines << " " << t.interior << " " << t.grazing << " " << t.unjudged << " " << t.double_reports);
     CHECK(t.failures == 0);
     CHECK(t.unjudged * 100 <= t.lines);
     CHECK(t.interior * 2 >= t.lines);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 
@@ -23,7 +24,8 @@ struct RayBoxTest {
         for (int a = 0; a < 3; ++a) {
             origin[a] = ray.origin[a];
             inv_dir[a] = 1.0 / ray.dir[a];
-            negative[a] = ray.dir[a] < 0.0;
+            // The sign bit, not `< 0`: for a -0 component 1/-0 = -inf, so the near plane is hi.
+            negative[a] = std::signbit(ray.dir[a]);
         }
     }
 
@@ -36,10 +38,13 @@ struct RayBoxTest {
         for (int a = 0; a < 3; ++a) {
             double near = negative[a] ? box_hi[a] : box_lo[a];
             double far = negative[a] ? box_lo[a] : box_hi[a];
+            // Widen both ends by a few ulps so rounding never culls a box the ray touches
+            // (pbrt's 1 + 2γ₃), by sign: all_crossings looks behind the origin (t < 0), where
+            // scaling up would narrow, and a flat box (an axis-aligned polygon) has t0 == t1.
             double t0 = (near - origin[a]) * inv_dir[a];
-            // Widen the far side by a few ulps so rounding never culls a box the ray touches
-            // (pbrt's 1 + 2γ₃).
-            double t1 = (far - origin[a]) * inv_dir[a] * kFarWiden;
+            double t1 = (far - origin[a]) * inv_dir[a];
+            t0 *= t0 > 0.0 ? kNearWiden : kFarWiden;
+            t1 *= t1 > 0.0 ? kFarWiden : kNearWiden;
             lo = std::max(lo, t0);
             hi = std::min(hi, t1);
         }
@@ -48,6 +53,7 @@ struct RayBoxTest {
     }
 
     static constexpr double kFarWiden = 1.0 + 4.0 * std::numeric_limits<double>::epsilon();
+    static constexpr double kNearWiden = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
 };
 
 /// Both children of a BvhPair against the ray at once, in two SIMD lanes (GCC/Clang vector
@@ -76,13 +82,18 @@ struct RayPairTest {
     /// where it enters.
     int hits(const BvhPair& p, double lo, double hi, double t_enter[2]) const {
         Lanes t_lo{lo, lo}, t_hi{hi, hi};
+        const Lanes zero{0.0, 0.0};
+        const Lanes far_widen{RayBoxTest::kFarWiden, RayBoxTest::kFarWiden};
+        const Lanes near_widen{RayBoxTest::kNearWiden, RayBoxTest::kNearWiden};
         const char* base = reinterpret_cast<const char*>(&p);
         for (int a = 0; a < 3; ++a) {
             Lanes near, far;
             __builtin_memcpy(&near, base + near_offset[a], sizeof near);
             __builtin_memcpy(&far, base + far_offset[a], sizeof far);
             Lanes t0 = (near - origin[a]) * inv_dir[a];
-            Lanes t1 = (far - origin[a]) * inv_dir[a] * RayBoxTest::kFarWiden;
+            Lanes t1 = (far - origin[a]) * inv_dir[a];
+            t0 *= t0 > zero ? near_widen : far_widen;
+            t1 *= t1 > zero ? far_widen : near_widen;
             // A NaN compares false and leaves the bound as it was.
             t_lo = t0 > t_lo ? t0 : t_lo;
             t_hi = t1 < t_hi ? t1 : t_hi;

@@ -30,8 +30,10 @@ Vec2 drop(const Vec3& p, int axis) {
 bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
     bool in = false;
     for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-        const Vec2& a = poly[i];
-        const Vec2& b = poly[j];
+        // Endpoints ordered by y, so two polygons sharing this edge compute the very same
+        // crossing point and a ray on the edge lands in exactly one of them.
+        const Vec2& a = poly[i].y < poly[j].y ? poly[i] : poly[j];
+        const Vec2& b = poly[i].y < poly[j].y ? poly[j] : poly[i];
         if ((a.y > q.y) != (b.y > q.y)) {
             double x = a.x + (q.y - a.y) * (b.x - a.x) / (b.y - a.y);
             if (q.x < x) in = !in;

@@ -19,8 +19,8 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 
 /// The fraction of light that passes along the shadow ray within `range`: 0 behind any opaque
 /// surface (the walk stops at the first one); each crossing of a transparent surface multiplies
-/// it by that material's transparency. The product does not depend on the order, so no
-/// sorting is needed.
+/// it by that material's transparency. The product does not depend on the order (up to the
+/// last bit, which can differ between the BVH and the loop), so no sorting is needed.
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range);
 
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive

@@ -1,0 +1,577 @@
+// The BVH against the plain loop over all primitives (the reference): closest hits, shadow
+// transmission and line crossings must be identical on the SPD scenes and on random scenes of
+// every shape kind; plus degenerate builds and the tree's structural invariants.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "accel/bvh.h"
+#include "geometry/shape.h"
+#include "render/intersect.h"
+#include "scene/load.h"
+
+using namespace strahl;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kRaysPerScene = 20000;
+constexpr int kMaxDepth = 100;  // the traversal stack holds 128 entries
+
+bool contains(const Bounds& outer, const Bounds& inner) {
+    return glm::all(glm::lessThanEqual(outer.lo, inner.lo)) &&
+           glm::all(glm::lessThanEqual(inner.hi, outer.hi));
+}
+
+bool is_bounded(const Shape& s) {
+    Bounds b = bounds(s);
+    return b.finite() && !b.empty();
+}
+
+/// The traversal copies: Bvh::shapes mirrors the order, and each BvhPair holds exactly the
+/// boxes, leaf slices and links of its node's two children.
+void check_packing(const Bvh& bvh, const Scene& scene) {
+    REQUIRE(bvh.shapes.size() == bvh.order.size());
+    int bad_shape = 0;
+    for (size_t k = 0; k < bvh.order.size(); ++k) {
+        const Shape& original = scene.primitives[static_cast<size_t>(bvh.order[k])].shape;
+        Bounds a = bounds(bvh.shapes[k]), b = bounds(original);
+        bad_shape +=
+            bvh.shapes[k].index() == original.index() && a.lo == b.lo && a.hi == b.hi ? 0 : 1;
+    }
+    CHECK(bad_shape == 0);
+    if (bvh.nodes.empty() || bvh.nodes[0].count > 0) {
+        CHECK(bvh.pairs.empty());
+        return;
+    }
+    // Walk nodes and pairs together: (interior node, its pair).
+    std::vector<std::pair<std::int32_t, std::int32_t>> stack{{0, 0}};
+    int bad_pair = 0;
+    size_t visited = 0;
+    while (!stack.empty()) {
+        auto [n, p] = stack.back();
+        stack.pop_back();
+        REQUIRE(static_cast<size_t>(p) < bvh.pairs.size());
+        ++visited;
+        const BvhPair& pair = bvh.pairs[static_cast<size_t>(p)];
+        std::int32_t children[2] = {n + 1, bvh.nodes[static_cast<size_t>(n)].offset};
+        for (int c = 0; c < 2; ++c) {
+            const BvhNode& child = bvh.nodes[static_cast<size_t>(children[c])];
+            for (int a = 0; a < 3; ++a)
+                bad_pair +=
+                    pair.lo[a][c] == child.box.lo[a] && pair.hi[a][c] == child.box.hi[a] ? 0 : 1;
+            bad_pair += pair.count[c] == child.count ? 0 : 1;
+            if (child.count > 0)
+                bad_pair += pair.index[c] == child.offset ? 0 : 1;
+            else
+                stack.push_back({children[c], pair.index[c]});
+        }
+    }
+    CHECK(bad_pair == 0);
+    CHECK(visited == bvh.pairs.size());  // one pair per interior node, all reached
+}
+
+/// The structural invariants of a built tree, walked from the root. Returns the depth found.
+int check_structure(const Bvh& bvh, const Scene& scene) {
+    const size_t n = scene.primitives.size();
+    // Every bounded primitive exactly once in the order, every unbounded one in `unbounded`.
+    std::vector<int> seen(n, 0);
+    for (std::int32_t i : bvh.order) {
+        REQUIRE(i >= 0);
+        REQUIRE(static_cast<size_t>(i) < n);
+        ++seen[static_cast<size_t>(i)];
+    }
+    for (std::int32_t i : bvh.unbounded) {
+        REQUIRE(static_cast<size_t>(i) < n);
+        CHECK_FALSE(is_bounded(scene.primitives[static_cast<size_t>(i)].shape));
+        seen[static_cast<size_t>(i)] += 100;
+    }
+    int wrong = 0;
+    for (size_t i = 0; i < n; ++i)
+        wrong += seen[i] != (is_bounded(scene.primitives[i].shape) ? 1 : 100) ? 1 : 0;
+    CHECK(wrong == 0);
+    if (bvh.order.empty()) {
+        CHECK(bvh.nodes.empty());
+        CHECK(bvh.depth == 0);
+        return 0;
+    }
+
+    // Walk the tree: every node reached once; leaf slices tile the order exactly.
+    std::vector<int> reached(bvh.nodes.size(), 0), covered(bvh.order.size(), 0);
+    int bad_child_box = 0, bad_prim_box = 0, bad_leaf = 0, max_depth = 0;
+    struct Item {
+        std::int32_t node;
+        int depth;
+    };
+    std::vector<Item> stack{{0, 1}};
+    while (!stack.empty()) {
+        Item it = stack.back();
+        stack.pop_back();
+        REQUIRE(it.node >= 0);
+        REQUIRE(static_cast<size_t>(it.node) < bvh.nodes.size());
+        ++reached[static_cast<size_t>(it.node)];
+        const BvhNode& node = bvh.nodes[static_cast<size_t>(it.node)];
+        max_depth = std::max(max_depth, it.depth);
+        if (node.count > 0) {
+            if (node.count > kMaxLeafSize || node.offset < 0 ||
+                static_cast<size_t>(node.offset) + node.count > bvh.order.size()) {
+                ++bad_leaf;
+                continue;
+            }
+            for (int k = node.offset; k < node.offset + node.count; ++k) {
+                ++covered[static_cast<size_t>(k)];
+                const Shape& s =
+                    scene.primitives[static_cast<size_t>(bvh.order[static_cast<size_t>(k)])].shape;
+                bad_prim_box += contains(node.box, bounds(s)) ? 0 : 1;
+            }
+            continue;
+        }
+        std::int32_t first = it.node + 1, second = node.offset;
+        REQUIRE(second > first);
+        REQUIRE(static_cast<size_t>(second) < bvh.nodes.size());
+        bad_child_box += contains(node.box, bvh.nodes[static_cast<size_t>(first)].box) ? 0 : 1;
+        bad_child_box += contains(node.box, bvh.nodes[static_cast<size_t>(second)].box) ? 0 : 1;
+        stack.push_back({first, it.depth + 1});
+        stack.push_back({second, it.depth + 1});
+    }
+    CHECK(bad_leaf == 0);
+    CHECK(bad_child_box == 0);
+    CHECK(bad_prim_box == 0);
+    CHECK(std::all_of(reached.begin(), reached.end(), [](int r) { return r == 1; }));
+    CHECK(std::all_of(covered.begin(), covered.end(), [](int c) { return c == 1; }));
+    CHECK(bvh.depth == max_depth);
+    CHECK(bvh.depth <= kMaxDepth);
+    check_packing(bvh, scene);
+    return max_depth;
+}
+
+/// The box around the scene's bounded primitives.
+Bounds scene_bounds(const Scene& scene) {
+    Bounds b;
+    for (const Primitive& p : scene.primitives)
+        if (is_bounded(p.shape)) b.expand(bounds(p.shape));
+    if (b.empty()) b = Bounds{Vec3{-1.0}, Vec3{1.0}};
+    return b;
+}
+
+double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+Vec3 random_unit(std::mt19937_64& rng) {
+    for (;;) {
+        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
+        double l2 = glm::dot(v, v);
+        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
+    }
+}
+
+Vec3 random_in(const Bounds& b, std::mt19937_64& rng) {
+    return Vec3{uniform(rng, b.lo.x, b.hi.x), uniform(rng, b.lo.y, b.hi.y),
+                uniform(rng, b.lo.z, b.hi.z)};
+}
+
+/// Rays of four kinds: from inside the scene box in a random direction; from outside it
+/// towards a point inside; along a world axis with the other components +0 or -0 (as
+/// negating a vector makes them); and with one component exactly zero.
+Ray random_ray(const Bounds& box, int i, std::mt19937_64& rng) {
+    const Vec3 centre = box.center();
+    const double radius = std::max(1e-3, glm::length(box.extent()));
+    Vec3 origin = i % 2 == 0 ? random_in(box, rng) : centre + radius * random_unit(rng);
+    Vec3 dir = i % 2 == 0 ? random_unit(rng) : random_in(box, rng) - origin;
+    if (i % 10 == 3) {
+        int axis = static_cast<int>(uniform(rng, 0.0, 3.0));
+        dir = Vec3{uniform(rng) < 0.5 ? 0.0 : -0.0, uniform(rng) < 0.5 ? 0.0 : -0.0,
+                   uniform(rng) < 0.5 ? 0.0 : -0.0};
+        dir[axis] = uniform(rng) < 0.5 ? 1.0 : -1.0;
+        origin = random_in(box, rng);
+    } else if (i % 10 == 7) {
+        dir[static_cast<int>(uniform(rng, 0.0, 3.0))] = uniform(rng) < 0.5 ? 0.0 : -0.0;
+    }
+    return Ray{origin, dir};
+}
+
+std::string describe(const Ray& r) {
+    std::ostringstream os;
+    os.precision(17);
+    os << "ray (" << r.origin.x << ", " << r.origin.y << ", " << r.origin.z << ") + t (" << r.dir.x
+       << ", " << r.dir.y << ", " << r.dir.z << ")";
+    return os.str();
+}
+
+struct Comparison {
+    int rays = 0, hits = 0, shadowed = 0, partly_lit = 0, crossings = 0;
+    int hit_mismatch = 0, shadow_mismatch = 0, crossing_mismatch = 0;
+    std::string first_failure;
+
+    void fail(int& counter, const std::string& what, const Ray& r) {
+        ++counter;
+        if (first_failure.empty()) first_failure = what + ": " + describe(r);
+    }
+};
+
+bool same(const Crossing& a, const Crossing& b) {
+    return a.t == b.t && a.kind == b.kind && a.part == b.part && a.prim == b.prim;
+}
+
+/// The three scene queries with the BVH and with the plain loop, on one ray.
+/// `ties_allowed`: coincident primitives may make the BVH report another primitive at the
+/// same t; the loop keeps the lowest index, the BVH the first one it visits.
+void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
+             bool ties_allowed = false) {
+    ++c.rays;
+    auto ref = closest_hit(scene, nullptr, ray, Range::forward());
+    auto got = closest_hit(scene, &bvh, ray, Range::forward());
+    bool hit_ok = ref.has_value() == got.has_value() &&
+                  (!ref || (ref->t == got->t && ref->part == got->part &&
+                            (ref->prim == got->prim || ties_allowed)));
+    if (!hit_ok) c.fail(c.hit_mismatch, "closest_hit differs", ray);
+    c.hits += ref ? 1 : 0;
+
+    // Shadow rays over part of the ray, and over all of it.
+    for (double reach : {ref ? 0.5 * ref->t : 1.0, kInfinity}) {
+        double a = shadow_transmission(scene, nullptr, ray, Range{0.0, reach});
+        double b = shadow_transmission(scene, &bvh, ray, Range{0.0, reach});
+        if (a != b) c.fail(c.shadow_mismatch, "shadow_transmission differs", ray);
+        c.shadowed += a == 0.0 ? 1 : 0;
+        c.partly_lit += a > 0.0 && a < 1.0 ? 1 : 0;
+    }
+
+    CrossingList ra, rb;
+    all_crossings(scene, nullptr, ray, ra);
+    all_crossings(scene, &bvh, ray, rb);
+    bool cross_ok =
+        ra.size() == rb.size() && std::equal(ra.begin(), ra.end(), rb.begin(), rb.end(), same);
+    if (!cross_ok) {
+        std::ostringstream os;
+        os << "all_crossings differ (" << ra.size() << " by the loop, " << rb.size()
+           << " with the BVH)";
+        c.fail(c.crossing_mismatch, os.str(), ray);
+    }
+    c.crossings += static_cast<int>(ra.size());
+}
+
+Comparison compare_many(const Scene& scene, const Bvh& bvh, std::uint64_t seed, int n,
+                        bool ties_allowed = false) {
+    std::mt19937_64 rng(seed);
+    Bounds box = scene_bounds(scene);
+    Comparison c;
+    for (int i = 0; i < n; ++i) compare(scene, bvh, random_ray(box, i, rng), c, ties_allowed);
+    return c;
+}
+
+void check(const Comparison& c) {
+    INFO(c.rays << " rays: " << c.hits << " hits, " << c.shadowed << " shadowed, " << c.partly_lit
+                << " partly lit, " << c.crossings << " crossings");
+    INFO(c.first_failure);
+    CHECK(c.hit_mismatch == 0);
+    CHECK(c.shadow_mismatch == 0);
+    CHECK(c.crossing_mismatch == 0);
+}
+
+Material with_transparency(double t) {
+    Material m;
+    m.transparency = t;
+    return m;
+}
+
+Primitive prim(Shape s, int material) {
+    Primitive p;
+    p.shape = std::move(s);
+    p.material = material;
+    return p;
+}
+
+/// A random scene of every shape kind inside [-10, 10]³, plus a plane and an infinite
+/// cylinder. Materials: 0 opaque, 1 and 2 transparent (0.5 and 0.25: powers of two, so a
+/// product of them is exact in any order), 3 opaque.
+Scene random_scene(int count, std::uint64_t seed) {
+    std::mt19937_64 rng(seed);
+    Scene s;
+    s.materials = {Material{}, with_transparency(0.5), with_transparency(0.25), Material{}};
+    auto point = [&] {
+        return Vec3{uniform(rng, -10, 10), uniform(rng, -10, 10), uniform(rng, -10, 10)};
+    };
+    auto size = [&] { return 0.2 + 1.5 * uniform(rng) * uniform(rng); };
+    for (int i = 0; i < count; ++i) {
+        int material = static_cast<int>(uniform(rng, 0.0, 4.0));
+        Vec3 c = point();
+        Shape shape;
+        switch (i % 9) {
+            case 0: shape = Sphere{c, size()}; break;
+            case 1:
+            case 2: {
+                Vec3 h = size() * random_unit(rng);
+                shape = make_cylinder(c - h, c + h, 0.5 * size(),
+                                      i % 9 == 1 ? CylinderKind::capped : CylinderKind::open);
+                break;
+            }
+            case 3:
+            case 4: {
+                Vec3 h = size() * random_unit(rng);
+                double rt = i % 2 == 0 ? 0.0 : 0.3 * size();
+                shape = make_cone(c - h, 0.6 * size(), c + h, rt, i % 9 == 3);
+                break;
+            }
+            case 5: {
+                double r = size();
+                shape = Triangle{c + r * random_unit(rng), c + r * random_unit(rng),
+                                 c + r * random_unit(rng)};
+                break;
+            }
+            case 6: {
+                // A flat, axis-aligned square (its box has zero thickness, like SPD's backdrop).
+                double r = size();
+                int axis = static_cast<int>(uniform(rng, 0.0, 3.0));
+                Vec3 u{0.0}, v{0.0};
+                u[(axis + 1) % 3] = r;
+                v[(axis + 2) % 3] = r;
+                shape = make_polygon({c - u - v, c + u - v, c + u + v, c - u + v});
+                break;
+            }
+            case 7: {
+                // A concave L in an oblique plane.
+                double r = size();
+                Vec3 n = random_unit(rng);
+                Vec3 u = glm::normalize(glm::cross(n, random_unit(rng)));
+                Vec3 v = glm::cross(n, u);
+                std::vector<Vec3> pts;
+                for (Vec2 q :
+                     {Vec2{0, 0}, Vec2{3, 0}, Vec2{3, 1}, Vec2{1, 1}, Vec2{1, 3}, Vec2{0, 3}})
+                    pts.push_back(c + 0.5 * r * (q.x * u + q.y * v));
+                shape = make_polygon(pts);
+                break;
+            }
+            default: {
+                // A smooth triangle lying exactly in an axis plane.
+                Triangle t{c, c + Vec3{size(), 0.0, 0.0}, c + Vec3{0.0, size(), 0.0}};
+                t.n0 = t.n1 = t.n2 = Vec3{0.0, 0.0, 1.0};
+                t.has_normals = true;
+                shape = t;
+                break;
+            }
+        }
+        s.primitives.push_back(prim(shape, material));
+    }
+    s.primitives.push_back(prim(Plane{Vec3{0.0, -12.0, 0.0}, Vec3{0.0, 1.0, 0.0}}, 0));
+    s.primitives.push_back(prim(
+        make_cylinder(Vec3{11.0, 0.0, 0.0}, Vec3{11.0, 0.0, 1.0}, 0.5, CylinderKind::infinite), 1));
+    return s;
+}
+
+fs::path spd_scene(const char* name) {
+    return fs::path(STRAHL_SOURCE_DIR) / "scenes" / "spd" / name;
+}
+
+}  // namespace
+
+namespace {
+
+void check_spd_scene(const char* name) {
+    Scene scene = load_scene(spd_scene(name).string());
+    // Make every other material transparent so shadow rays walk on through them.
+    for (size_t m = 1; m < scene.materials.size(); m += 2) scene.materials[m].transparency = 0.5;
+    Bvh bvh = build_bvh(scene.primitives);
+    CHECK(bvh.unbounded.empty());  // SPD's backdrop is a polygon, not a plane
+    check_structure(bvh, scene);
+    Comparison c = compare_many(scene, bvh, 0xba115, kRaysPerScene);
+    check(c);
+    // Guard the comparison: the rays really hit, shadow and cross things.
+    CHECK(c.hits > kRaysPerScene / 4);
+    CHECK(c.shadowed > 0);
+    CHECK(c.partly_lit > 0);
+}
+
+void check_random_scene(int count) {
+    Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));
+    Bvh bvh = build_bvh(scene.primitives);
+    // The plane and the infinite cylinder are outside the tree, and only they.
+    REQUIRE(bvh.unbounded.size() == 2);
+    CHECK(bvh.unbounded[0] == count);
+    CHECK(bvh.unbounded[1] == count + 1);
+    check_structure(bvh, scene);
+    Comparison c = compare_many(scene, bvh, 77 + static_cast<std::uint64_t>(count), kRaysPerScene);
+    check(c);
+    CHECK(c.hits > kRaysPerScene / 4);
+    CHECK(c.partly_lit > 0);
+}
+
+}  // namespace
+
+TEST_CASE("bvh: SPD balls size 3, BVH against the loop", "[bvh][spd]") {
+    check_spd_scene("balls-s3.nff");
+}
+TEST_CASE("bvh: SPD balls size 4, BVH against the loop", "[bvh][spd]") {
+    check_spd_scene("balls-s4.nff");
+}
+TEST_CASE("bvh: SPD rings size 3, BVH against the loop", "[bvh][spd]") {
+    check_spd_scene("rings-s3.nff");
+}
+
+TEST_CASE("bvh: a random scene of 10 primitives of every kind, BVH against the loop", "[bvh]") {
+    check_random_scene(10);
+}
+TEST_CASE("bvh: a random scene of 200 primitives of every kind, BVH against the loop", "[bvh]") {
+    check_random_scene(200);
+}
+TEST_CASE("bvh: a random scene of 1500 primitives of every kind, BVH against the loop", "[bvh]") {
+    check_random_scene(1500);
+}
+
+TEST_CASE("bvh: rays with negative-zero direction components", "[bvh]") {
+    // Why: negating a vector turns its zero components into -0 (a directional light's shadow
+    // ray is -direction). 1/-0 is -inf, so the slab test must take the far and near planes by
+    // the sign bit, not by `dir < 0`.
+    Scene scene;
+    scene.materials = {Material{}};
+    scene.primitives.push_back(prim(Sphere{Vec3{0.0, 5.0, 0.0}, 1.0}, 0));
+    scene.primitives.push_back(prim(Sphere{Vec3{3.0, 0.0, 0.0}, 1.0}, 0));
+    Bvh bvh = build_bvh(scene.primitives);
+    const Vec3 down{0.0, -1.0, 0.0};
+    Ray up{Vec3{0.2, 0.0, 0.1}, -down};  // (-0, 1, -0)
+    REQUIRE(std::signbit(up.dir.x));
+    auto ref = closest_hit(scene, nullptr, up, Range::forward());
+    REQUIRE(ref);
+    CHECK(ref->prim == 0);
+    auto got = closest_hit(scene, &bvh, up, Range::forward());
+    REQUIRE(got);
+    CHECK(got->prim == 0);
+    CHECK(got->t == ref->t);
+    CHECK(shadow_transmission(scene, &bvh, up, Range::forward()) == 0.0);
+}
+
+TEST_CASE("bvh: lines behind their origin meet flat boxes too", "[bvh]") {
+    // Why: all_crossings asks for the whole line, so boxes behind the origin (negative t) must
+    // pass the slab test; a box of zero thickness (an axis-aligned polygon, SPD's backdrop)
+    // has t0 = t1 on that axis, and widening t1 by a relative factor moves a negative t1 the
+    // wrong way.
+    Scene scene;
+    scene.materials = {Material{}};
+    scene.primitives.push_back(
+        prim(make_polygon({Vec3{-1, -1, 0}, Vec3{1, -1, 0}, Vec3{1, 1, 0}, Vec3{-1, 1, 0}}), 0));
+    scene.primitives.push_back(prim(Sphere{Vec3{5.0, 5.0, 5.0}, 1.0}, 0));
+    Bvh bvh = build_bvh(scene.primitives);
+    Ray line{Vec3{0.1, 0.2, 3.0}, Vec3{0.0, 0.0, 1.0}};  // the square is at t = -3
+    CrossingList ref, got;
+    all_crossings(scene, nullptr, line, ref);
+    all_crossings(scene, &bvh, line, got);
+    REQUIRE(ref.size() == 1);
+    CHECK(ref[0].t == -3.0);
+    REQUIRE(got.size() == 1);
+    CHECK(got[0].t == -3.0);
+    CHECK(got[0].prim == 0);
+}
+
+TEST_CASE("bvh: degenerate builds", "[bvh]") {
+    SECTION("no primitives: no nodes, and every query finds nothing") {
+        Scene scene;
+        scene.materials = {Material{}};
+        Bvh bvh = build_bvh(scene.primitives);
+        CHECK(bvh.nodes.empty());
+        CHECK(bvh.order.empty());
+        CHECK(bvh.unbounded.empty());
+        CHECK(bvh.depth == 0);
+        Ray ray{Vec3{0.0}, Vec3{1.0, 0.0, 0.0}};
+        CHECK_FALSE(closest_hit(scene, &bvh, ray, Range::forward()));
+        CHECK(shadow_transmission(scene, &bvh, ray, Range::forward()) == 1.0);
+        CrossingList x{Crossing{}};
+        all_crossings(scene, &bvh, ray, x);
+        CHECK(x.empty());  // cleared, nothing added
+    }
+    SECTION("one primitive: a lone leaf") {
+        Scene scene;
+        scene.materials = {Material{}, with_transparency(0.5)};
+        scene.primitives.push_back(
+            prim(make_cone(Vec3{0.0}, 1.0, Vec3{0.0, 0.0, 2.0}, 0.5, true), 1));
+        Bvh bvh = build_bvh(scene.primitives);
+        REQUIRE(bvh.nodes.size() == 1);
+        CHECK(bvh.nodes[0].count == 1);
+        CHECK(bvh.depth == 1);
+        check_structure(bvh, scene);
+        Comparison c = compare_many(scene, bvh, 5, 2000);
+        check(c);
+        CHECK(c.hits > 0);
+        CHECK(c.partly_lit > 0);
+    }
+    SECTION("1000 identical spheres: the build ends, leaves stay small, queries agree") {
+        // Every centroid is the same, so no split can separate them: the builder must fall
+        // back to halving. Coincident spheres tie in closest_hit; only the t is compared.
+        Scene scene;
+        scene.materials = {Material{}, with_transparency(0.5)};
+        for (int i = 0; i < 1000; ++i)
+            scene.primitives.push_back(prim(Sphere{Vec3{1.0, 2.0, 3.0}, 0.5}, i % 2));
+        Bvh bvh = build_bvh(scene.primitives);
+        int depth = check_structure(bvh, scene);
+        CHECK(depth <= 12);  // halving 1000 down to leaves of 4: about log2(250) + 1
+        Comparison c = compare_many(scene, bvh, 6, 2000, true);
+        check(c);
+        CHECK(c.hits > 0);
+    }
+    SECTION("1000 concentric spheres: one centroid, distinct answers") {
+        Scene scene;
+        scene.materials = {Material{}, with_transparency(0.5)};
+        for (int i = 0; i < 1000; ++i)
+            scene.primitives.push_back(prim(Sphere{Vec3{-1.0, 0.5, 2.0}, 0.01 * (i + 1)}, 1));
+        Bvh bvh = build_bvh(scene.primitives);
+        check_structure(bvh, scene);
+        Comparison c = compare_many(scene, bvh, 7, 2000);
+        check(c);
+        CHECK(c.hits > 0);
+    }
+    SECTION("only unbounded primitives: no tree, all of them in `unbounded`") {
+        Scene scene;
+        scene.materials = {Material{}, with_transparency(0.5)};
+        scene.primitives.push_back(prim(Plane{Vec3{0.0}, Vec3{0.0, 1.0, 0.0}}, 1));
+        scene.primitives.push_back(
+            prim(Plane{Vec3{0.0, 0.0, 4.0}, glm::normalize(Vec3{1.0, 0.0, 1.0})}, 1));
+        scene.primitives.push_back(
+            prim(make_cylinder(Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, 2.0, CylinderKind::infinite), 1));
+        Bvh bvh = build_bvh(scene.primitives);
+        CHECK(bvh.nodes.empty());
+        CHECK(bvh.order.empty());
+        CHECK(bvh.unbounded == std::vector<std::int32_t>{0, 1, 2});
+        check_structure(bvh, scene);
+        std::mt19937_64 rng(8);
+        Comparison c;
+        for (int i = 0; i < 2000; ++i) {
+            Ray ray{Vec3{uniform(rng, -5, 5), uniform(rng, -5, 5), uniform(rng, -5, 5)},
+                    random_unit(rng)};
+            compare(scene, bvh, ray, c);
+        }
+        check(c);
+        CHECK(c.hits > 1000);
+    }
+}
+
+TEST_CASE("bvh: the depth stays bounded for a pathological distribution", "[bvh]") {
+    // Spheres at exponentially growing distances: each SAH split peels off one primitive, so
+    // without the median fallback below kMaxSahDepth the tree would be as deep as the count.
+    Scene scene;
+    scene.materials = {Material{}};
+    for (int i = 0; i < 3000; ++i) {
+        double x = std::pow(1.02, i);
+        scene.primitives.push_back(prim(Sphere{Vec3{x, 0.0, 0.0}, 0.001 * x}, 0));
+    }
+    Bvh bvh = build_bvh(scene.primitives);
+    int depth = check_structure(bvh, scene);
+    CHECK(depth <= kMaxDepth);
+    // Rays along the row and across it.
+    std::mt19937_64 rng(9);
+    Comparison c;
+    for (int i = 0; i < 2000; ++i) {
+        double x = std::pow(1.02, uniform(rng, 0.0, 3000.0));
+        Vec3 target{x, 0.0, 0.0};
+        Vec3 origin =
+            target + x * Vec3{uniform(rng, -0.01, 0.01), 0.0, 0.0} + 0.01 * x * random_unit(rng);
+        compare(scene, bvh, Ray{origin, target - origin}, c);
+    }
+    check(c);
+    CHECK(c.hits > 100);
+}
