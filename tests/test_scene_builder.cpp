@@ -382,3 +382,33 @@ TEST_CASE("load: the good example scenes", "[builder]") {
     CHECK(o.camera.projection == Projection::orthographic);
     CHECK(warnings.empty());
 }
+
+TEST_CASE("builder: cones, triangles and polygons", "[builder]") {
+    Scene s = load(std::string(kCamera) + R"(
+cone { base 0 0 0  base_radius 1  top 0 2 0  top_radius 0.25 }
+cone "funnel" { base 1 0 0  base_radius 0  top 1 3 0  top_radius 1  open }
+triangle { a 0 0 0  b 2 0 0  c 0 2 0 }
+triangle { a 0 0 0  b 2 0 0  c 0 2 0  normal_a 0 0 2  normal_b 0 1 1  normal_c 1 0 1 }
+polygon { vertices 0 0 0  2 0 0  2 1 0  1 1 0  1 2 0  0 2 0 }
+)");
+    REQUIRE(s.primitives.size() == 5);
+    const auto& cone = std::get<Cone>(s.primitives[0].shape);
+    CHECK(cone.capped);
+    CHECK(cone.base_radius == 1.0);
+    CHECK(cone.top_radius == 0.25);
+    CHECK(cone.height == 2.0);
+    CHECK(cone.axis == Vec3{0, 1, 0});
+    const auto& funnel = std::get<Cone>(s.primitives[1].shape);
+    CHECK_FALSE(funnel.capped);
+    CHECK(s.primitives[1].name == "funnel");
+    const auto& flat = std::get<Triangle>(s.primitives[2].shape);
+    CHECK_FALSE(flat.has_normals);
+    CHECK(flat.v1 == Vec3{2, 0, 0});
+    const auto& smooth = std::get<Triangle>(s.primitives[3].shape);
+    REQUIRE(smooth.has_normals);
+    CHECK(smooth.n0 == Vec3{0, 0, 1});  // normalised
+    CHECK(glm::length(smooth.n1) == Approx(1.0));
+    const auto& poly = std::get<Polygon>(s.primitives[4].shape);
+    CHECK(poly.vertices.size() == 6);
+    CHECK(poly.normal == Vec3{0, 0, 1});  // counter-clockwise seen from +z
+}

@@ -25,6 +25,10 @@ inline constexpr double kShadowEps = 1e-9;
 /// Two vectors are parallel when |a×b| <= kDegenerateRel·|a|·|b| (e.g. camera up vs. view).
 inline constexpr double kDegenerateRel = 1e-9;
 
+/// A polygon's vertices may lie this fraction of its size off its plane (rounding in the
+/// input); farther, and it is not planar.
+inline constexpr double kPlanarRel = 1e-6;
+
 /// The solid checker pattern is evaluated this fraction of a square below the surface, so a
 /// plane lying exactly on a checker boundary gets one colour, not noise.
 inline constexpr double kCheckerNudge = 1e-6;

@@ -63,8 +63,13 @@ void check_numbers(const syntax::Param& p, Expect expect,
     for (const syntax::Value& v : p.values) {
         if (!is_number(v)) throw InputError(v.loc, head + describe(v));
     }
-    size_t want = number_count(expect);
     size_t got = p.values.size();
+    if (expect == Expect::points) {
+        if (got >= 9 && got % 3 == 0) return;
+        throw InputError(p.loc, head + std::to_string(got) + " numbers" +
+                                    (got % 3 == 0 ? "" : ", not a multiple of 3"));
+    }
+    size_t want = number_count(expect);
     if (got == want) return;
     if (got < want) {
         if (const Token* word = stray_word(p, neighbours)) {
@@ -140,7 +145,8 @@ void check_values(const syntax::Param& p, Expect expect,
         case Expect::number:
         case Expect::whole_number:
         case Expect::vec3:
-        case Expect::rgb: check_numbers(p, expect, neighbours); break;
+        case Expect::rgb:
+        case Expect::points: check_numbers(p, expect, neighbours); break;
     }
     // Every number of the format is a coordinate, a size or smaller; a bigger one is a typo and
     // would only lose precision or overflow later.
@@ -283,6 +289,15 @@ Color BlockReader::color(std::string_view name, const Color& fallback) {
         }
     }
     return Color{p->values[0].number, p->values[1].number, p->values[2].number};
+}
+
+std::vector<Vec3> BlockReader::points(std::string_view name) {
+    std::vector<Vec3> result;
+    const syntax::Param* p = param(name);
+    if (!p) return result;
+    for (size_t k = 0; k + 2 < p->values.size(); k += 3)
+        result.push_back({p->values[k].number, p->values[k + 1].number, p->values[k + 2].number});
+    return result;
 }
 
 bool BlockReader::flag(std::string_view name) {

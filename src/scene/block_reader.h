@@ -66,6 +66,8 @@ public:
     Vec3 vec3(std::string_view name, const Vec3& fallback = Vec3{0.0});
     Color color(std::string_view name, const Color& fallback);  ///< components must be >= 0
     bool flag(std::string_view name);
+    /// The points of an Expect::points parameter (empty if absent).
+    std::vector<Vec3> points(std::string_view name);
     /// The raw item (a Param or a Block), for parameters that take either; nullptr if absent.
     const syntax::Item* item(std::string_view name);
 

@@ -3,6 +3,7 @@
 // ranges, cross-checks between parameters, materials by name, and includes.
 #include "scene/builder.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -150,7 +151,9 @@ void Builder::statement(const syntax::Block& b, const syntax::File& f) {
     if (n == "point_light" || n == "directional_light") return light(b);
     if (n == "ambient_light") return ambient(b);
     if (n == "material") return named_material(b);
-    if (n == "sphere" || n == "cylinder" || n == "plane") return shape(b, f);
+    if (n == "sphere" || n == "cylinder" || n == "cone" || n == "plane" || n == "triangle" ||
+        n == "polygon")
+        return shape(b, f);
     if (n == "include") {
         throw InputError(b.loc,
                          "'include' expects a file name in quotes, not a block: "
@@ -274,6 +277,70 @@ void Builder::named_material(const syntax::Block& b) {
     material_used.push_back(false);
 }
 
+Cone read_cone(BlockReader& r) {
+    Vec3 base = r.vec3("base");
+    Vec3 top = r.vec3("top");
+    double base_radius = r.number("base_radius", 1.0, at_least(0.0));
+    double top_radius = r.number("top_radius", 0.0, at_least(0.0));
+    bool open = r.flag("open");
+    if (base_radius == 0.0 && top_radius == 0.0)
+        throw InputError(r.loc("top_radius"), "'base_radius' and 'top_radius' cannot both be 0");
+    if (!(glm::length(top - base) > 0.0))
+        throw InputError(r.loc("top"),
+                         "'base' and 'top' are the same point, so the cone has no axis");
+    return make_cone(base, base_radius, top, top_radius, !open);
+}
+
+Triangle read_triangle(BlockReader& r) {
+    Triangle t;
+    t.v0 = r.vec3("a");
+    t.v1 = r.vec3("b");
+    t.v2 = r.vec3("c");
+    if (!(double_area(t) > 0.0))
+        throw InputError(r.loc("c"), "the triangle's corners lie on one line, so it has no area");
+    int given = r.has("normal_a") + r.has("normal_b") + r.has("normal_c");
+    if (given == 0) return t;
+    if (given != 3) {
+        const char* missing = !r.has("normal_a")   ? "normal_a"
+                              : !r.has("normal_b") ? "normal_b"
+                                                   : "normal_c";
+        throw InputError(r.block().loc, std::string("vertex normals need all three of normal_a, "
+                                                    "normal_b and normal_c; '") +
+                                            missing + "' is missing");
+    }
+    Vec3* normals[3] = {&t.n0, &t.n1, &t.n2};
+    const char* names[3] = {"normal_a", "normal_b", "normal_c"};
+    for (int k = 0; k < 3; ++k) {
+        std::optional<Vec3> n = unit(r.vec3(names[k]));
+        if (!n) throw InputError(r.loc(names[k]), quote(names[k]) + " must not be zero");
+        *normals[k] = *n;
+    }
+    t.has_normals = true;
+    return t;
+}
+
+Polygon read_polygon(BlockReader& r) {
+    std::vector<Vec3> v = r.points("vertices");
+    double size = 0.0;
+    for (const Vec3& p : v) size = std::max(size, glm::length(p - v[0]));
+    if (!(polygon_area(v) > kDegenerateRel * size * size))
+        throw InputError(r.loc("vertices"), "the polygon has no area (its vertices lie on a line)");
+    Polygon poly = make_polygon(std::move(v));
+    // The vertices must lie in one plane: the intersection test uses the plane of the outline.
+    for (size_t k = 0; k < poly.vertices.size(); ++k) {
+        double off = std::abs(glm::dot(poly.vertices[k] - poly.vertices[0], poly.normal));
+        if (off > kPlanarRel * size) {
+            char distance[32];
+            std::snprintf(distance, sizeof distance, "%.3g", off);
+            throw InputError(r.loc("vertices"),
+                             "the polygon's vertices are not in one plane: vertex " +
+                                 std::to_string(k + 1) + " lies " + distance +
+                                 " off the plane through the outline");
+        }
+    }
+    return poly;
+}
+
 void Builder::shape(const syntax::Block& b, const syntax::File& f) {
     BlockReader r(b, schema(b.name));
     Primitive prim;
@@ -305,6 +372,12 @@ void Builder::shape(const syntax::Block& b, const syntax::File& f) {
                             : infinite ? CylinderKind::infinite
                                        : CylinderKind::capped;
         prim.shape = make_cylinder(base, top, radius, kind);
+    } else if (b.name == "cone") {
+        prim.shape = read_cone(r);
+    } else if (b.name == "triangle") {
+        prim.shape = read_triangle(r);
+    } else if (b.name == "polygon") {
+        prim.shape = read_polygon(r);
     } else {
         Plane pl;
         pl.point = r.vec3("point");

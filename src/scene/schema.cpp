@@ -62,13 +62,30 @@ const std::vector<Schema>& all_schemas() {
          {{"point", Expect::vec3, true},
           {"normal", Expect::vec3, true},
           {"material", Expect::material}}},
+        {"cone",
+         {{"base", Expect::vec3, true},
+          {"base_radius", Expect::number, true},
+          {"top", Expect::vec3, true},
+          {"top_radius", Expect::number, true},
+          {"open", Expect::flag},
+          {"material", Expect::material}}},
+        {"triangle",
+         {{"a", Expect::vec3, true},
+          {"b", Expect::vec3, true},
+          {"c", Expect::vec3, true},
+          {"normal_a", Expect::vec3},
+          {"normal_b", Expect::vec3},
+          {"normal_c", Expect::vec3},
+          {"material", Expect::material}}},
+        {"polygon", {{"vertices", Expect::points, true}, {"material", Expect::material}}},
     };
     return schemas;
 }
 
 constexpr std::string_view kStatements[] = {
-    "image",    "perspective", "orthographic", "point_light", "directional_light", "ambient_light",
-    "material", "sphere",      "cylinder",     "plane",       "include",
+    "image",         "perspective", "orthographic", "point_light", "directional_light",
+    "ambient_light", "material",    "sphere",       "cylinder",    "cone",
+    "plane",         "triangle",    "polygon",      "include",
 };
 
 }  // namespace
@@ -115,7 +132,6 @@ std::optional<std::string> planned_note(std::string_view name) {
     if (name == "transform" || name == "translate" || name == "rotate" || name == "scale") {
         return "transforms are planned but not supported yet";
     }
-    if (name == "cone") return "cones are planned but not supported yet";
     if (name == "mesh") return "meshes are planned but not supported yet";
     return std::nullopt;
 }
@@ -130,6 +146,7 @@ std::string expects_phrase(Expect expect) {
         case Expect::flag: return "no values";
         case Expect::block: return "a block";
         case Expect::material: return "a material name in quotes or a material { ... } block";
+        case Expect::points: return "3 or more points of 3 numbers each (x y z x y z x y z ...)";
     }
     return "?";
 }

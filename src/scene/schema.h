@@ -21,6 +21,7 @@ enum class Expect : std::uint8_t {
     flag,          ///< nothing: `open`
     block,         ///< a nested block: `checker { ... }`
     material,      ///< a material name (string) or an inline `material { ... }` block
+    points,        ///< three or more points, three numbers each: x y z x y z x y z ...
 };
 
 struct ParamSpec {
