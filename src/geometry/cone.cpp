@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/numeric.h"
+#include "geometry/axial.h"
 
 namespace strahl {
 
@@ -191,28 +192,12 @@ void crossings(const Cone& c, const Ray& line, CrossingList& out) {
 }
 
 void surface_at(const Cone& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    Vec3 o = p - c.base;
-    double h = glm::dot(o, c.axis);
-    if (part == Part::cap_base) {
-        normal = -c.axis;
-        point = p - h * c.axis;
-        return;
-    }
-    if (part == Part::cap_top) {
-        normal = c.axis;
-        point = p - (h - c.height) * c.axis;
-        return;
-    }
-    Vec3 radial = o - h * c.axis;
-    double len = glm::length(radial);
-    Vec3 out_dir = len > 0.0
-                       ? radial / len
-                       : glm::normalize(glm::cross(
-                             c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-    double r = c.base_radius + c.slope * h;
+    if (cap_surface(c.base, c.axis, c.height, p, part, point, normal)) return;
+    AxialPoint a = axial_point(c.base, c.axis, p);
+    double r = c.base_radius + c.slope * a.h;
     // The gradient of |p⊥|² - r(h)²: radially out, tilted by the slope.
-    normal = glm::normalize(out_dir - c.slope * c.axis);
-    point = c.base + h * c.axis + std::max(0.0, r) * out_dir;
+    normal = glm::normalize(a.out - c.slope * c.axis);
+    point = c.base + a.h * c.axis + std::max(0.0, r) * a.out;
 }
 
 Bounds bounds(const Cone& c) {

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/numeric.h"
+#include "geometry/axial.h"
 
 namespace strahl {
 
@@ -143,27 +144,10 @@ void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
 }
 
 void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    Vec3 o = p - c.base;
-    double h = glm::dot(o, c.axis);
-    if (part == Part::cap_base) {
-        normal = -c.axis;
-        point = p - h * c.axis;
-        return;
-    }
-    if (part == Part::cap_top) {
-        normal = c.axis;
-        point = p - (h - c.height) * c.axis;
-        return;
-    }
-    Vec3 radial = o - h * c.axis;
-    double len = glm::length(radial);
-    if (len > 0.0) {
-        normal = radial / len;
-    } else {  // on the axis: only a degenerate cylinder gets here; pick any perpendicular
-        normal = glm::normalize(
-            glm::cross(c.axis, std::abs(c.axis.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0}));
-    }
-    point = c.base + h * c.axis + c.radius * normal;
+    if (cap_surface(c.base, c.axis, c.height, p, part, point, normal)) return;
+    AxialPoint a = axial_point(c.base, c.axis, p);
+    normal = a.out;
+    point = c.base + a.h * c.axis + c.radius * a.out;
 }
 
 Bounds bounds(const Cylinder& c) {
