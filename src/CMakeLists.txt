@@ -59,6 +59,10 @@ add_executable(strahl
 target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
     ${CMAKE_DL_LIBS} strahl_options)
 add_dependencies(strahl strahl_io_module)
+# Bind every symbol at start-up: while the image module loads, the dynamic loader holds its
+# lock, and a worker thread's first call through a lazily bound PLT entry (libm's pow, say)
+# would wait for the whole load.
+target_link_options(strahl PRIVATE -Wl,-z,now)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
 set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

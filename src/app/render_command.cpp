@@ -72,7 +72,7 @@ int run_render(const RenderArgs& args) {
     options.threads = args.threads;
     options.region = parse_region(args.region, image.width, image.height);
     // The input is good: load the image library while the scene renders.
-    start_loading_image_module();
+    options.on_started = [] { start_loading_image_module(); };
 
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };

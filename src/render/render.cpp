@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -64,11 +65,15 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     std::mutex mutex;
     std::condition_variable finished_cv;
     int finished = 0;
+    // A worker that throws (out of memory) stops the others; render() rethrows after joining.
+    std::exception_ptr failure;
+    std::atomic<bool> failed{false};
 
-    auto worker = [&](size_t id) {
+    auto render_tiles = [&](size_t id) {
         TraceContext ctx{scene, counts[id], &bvh};
         const double inv_samples = 1.0 / static_cast<double>(samples.size());
         for (size_t t = next_tile++; t < tiles.size(); t = next_tile++) {
+            if (failed.load(std::memory_order_relaxed)) break;
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
             const Tile& tile = tiles[t];
             for (int y = tile.y0; y < tile.y1; ++y) {
@@ -84,6 +89,15 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             }
             pixels_done += static_cast<long long>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
         }
+    };
+    auto worker = [&](size_t id) {
+        try {
+            render_tiles(id);
+        } catch (...) {
+            std::lock_guard lock(mutex);
+            if (!failure) failure = std::current_exception();
+            failed = true;
+        }
         std::lock_guard lock(mutex);
         ++finished;
         finished_cv.notify_one();
@@ -93,6 +107,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     std::vector<std::thread> pool;
     pool.reserve(static_cast<size_t>(threads));
     for (int i = 0; i < threads; ++i) pool.emplace_back(worker, static_cast<size_t>(i));
+    if (options.on_started) options.on_started();
     {
         std::unique_lock lock(mutex);
         const double total = static_cast<double>(region.pixels());
@@ -102,6 +117,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         }
     }
     for (std::thread& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.on_progress) options.on_progress(1.0);

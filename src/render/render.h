@@ -27,6 +27,10 @@ struct RenderOptions {
     Region region;
     /// Called on the calling thread about ten times a second with the fraction done.
     std::function<void(double)> on_progress;
+    /// Called on the calling thread once every worker thread runs: a place to start other
+    /// work (the command line loads the image library there, as a dynamic loader busy with a
+    /// library would make thread creation wait for it).
+    std::function<void()> on_started;
     /// When set to true by another thread (Ctrl-C), workers stop after their current tile.
     const std::atomic<bool>* cancel = nullptr;
 };
