@@ -227,3 +227,20 @@ TEST_CASE("regions rendered apart and joined with oiiotool equal the full image"
     INFO(diff.out);
     CHECK(diff.code == 0);
 }
+
+TEST_CASE("a progress bar appears when stderr is a terminal", "[cli]") {
+    // `script` (util-linux) runs the command on a pseudo-terminal and records what it shows.
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result r = box.run("script -qec \"" + strahl("render small.scene -o p.png") +
+                       "\" /dev/null");
+    REQUIRE(r.code == 0);
+    CHECK(r.out.find("rendering [") != std::string::npos);
+    CHECK(r.out.find("100%") != std::string::npos);
+    CHECK(r.out.find("left") != std::string::npos);
+    // --quiet: no bar even on a terminal.
+    Result q = box.run("script -qec \"" + strahl("render small.scene -o q.png -q") +
+                       "\" /dev/null");
+    REQUIRE(q.code == 0);
+    CHECK(q.out.find("rendering [") == std::string::npos);
+}

@@ -9,8 +9,9 @@ packages=(
     # libraries
     libglm-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
     libtinyobjloader-dev libglfw3-dev libgl-dev
-    # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), a virtual display
-    catch2 openimageio-tools xvfb xauth libgl1-mesa-dri libglx-mesa0
+    # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), script (a terminal for
+    # the progress-bar test), a virtual display
+    catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0
     # tools/: benchmarks and plots, the reference renderer, fuzzing
     libbenchmark-dev povray python3 python3-matplotlib time clang libclang-rt-14-dev
 )
