@@ -48,6 +48,7 @@ void write_image(const std::string& path, const Image& image) {
     if (format->extension == "exr") spec.set_format(OIIO::TypeDesc::HALF);
     if (format->extension == "jpg" || format->extension == "jpeg")
         spec.attribute("Compression", "jpeg:95");
+    if (format->extension == "png") spec.attribute("png:compressionLevel", 3);
 
     std::vector<unsigned char> bytes;
     const void* pixels = image.rgb.data();
