@@ -300,13 +300,15 @@ TEST_CASE("nff: degenerate polygons are skipped with one warning", "[nff]") {
     REQUIRE(s.primitives.size() == 1);
     CHECK(std::holds_alternative<Triangle>(s.primitives[0].shape));
     REQUIRE(warnings.size() == 1);
-    CHECK(warnings[0] == "t.nff: warning: skipped 3 degenerate polygons of zero area");
+    // Positioned at the first one skipped (line 8, after the 7 lines of the viewpoint).
+    CHECK(warnings[0] ==
+          "t.nff:8:1: warning: skipped 3 degenerate polygons of zero area, the first here");
 
     SECTION("one skipped: singular, and no warning list is fine") {
         std::vector<std::string> w;
         read(kView + "p 3\n0 0 0\n1 1 1\n2 2 2\n", &w);
         REQUIRE(w.size() == 1);
-        CHECK(w[0] == "t.nff: warning: skipped 1 degenerate polygon of zero area");
+        CHECK(w[0] == "t.nff:8:1: warning: skipped 1 degenerate polygon of zero area");
         CHECK_NOTHROW(read(kView + "p 3\n0 0 0\n1 1 1\n2 2 2\n"));
     }
     SECTION("no degenerate polygon, no warning") {

@@ -44,9 +44,10 @@ public:
         for (Light& l : scene_.lights) l.intensity = intensity;
         scene_.ambient = Color{intensity};
         if (skipped_ > 0 && warnings)
-            warnings->push_back(name_ + ": warning: skipped " + std::to_string(skipped_) +
-                                " degenerate polygon" + (skipped_ == 1 ? "" : "s") +
-                                " of zero area");
+            warnings->push_back(to_string(first_skipped_) + ": warning: skipped " +
+                                std::to_string(skipped_) + " degenerate polygon" +
+                                (skipped_ == 1 ? "" : "s") + " of zero area" +
+                                (skipped_ == 1 ? "" : ", the first here"));
         return std::move(scene_);
     }
 
@@ -117,10 +118,12 @@ private:
     }
 
     Color colour(const char* what) {
-        const Token& t = peek();
-        Color c = vec3(what);
-        if (c.r < 0 || c.g < 0 || c.b < 0)
-            throw InputError(t.loc, "colour components must not be negative");
+        Color c;
+        for (int k = 0; k < 3; ++k) {
+            const Token& t = peek();
+            c[k] = number(what);
+            if (c[k] < 0) throw InputError(t.loc, "colour components must not be negative");
+        }
         return c;
     }
 
@@ -260,14 +263,18 @@ private:
                 if (double_area(tri) > 0.0)
                     add(tri, loc);
                 else
-                    ++skipped_;
+                    skip(loc);
             }
             return;
         }
         if (polygon_area(v) > 0.0)
             add(make_polygon(std::move(v)), loc);
         else
-            ++skipped_;
+            skip(loc);
+    }
+
+    void skip(const SourceLoc& loc) {
+        if (skipped_++ == 0) first_skipped_ = loc;
     }
 
     std::vector<Token> tokens_;
@@ -277,6 +284,7 @@ private:
     int material_ = 0;
     bool have_view_ = false;
     int skipped_ = 0;
+    SourceLoc first_skipped_;
 };
 
 }  // namespace
