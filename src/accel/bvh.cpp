@@ -135,7 +135,6 @@ struct Builder {
                 items.begin() + static_cast<std::ptrdiff_t>(end),
                 [&](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
         }
-        bvh.nodes[static_cast<size_t>(node)].axis = static_cast<std::uint8_t>(axis);
         int left_depth = build(begin, mid, depth + 1);
         bvh.nodes[static_cast<size_t>(node)].offset = static_cast<std::int32_t>(bvh.nodes.size());
         int right_depth = build(mid, end, depth + 1);

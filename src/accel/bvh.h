@@ -18,7 +18,6 @@ struct BvhNode {
     Bounds box;
     std::int32_t offset = 0;
     std::uint16_t count = 0;
-    std::uint8_t axis = 0;  ///< interior: the split axis, to visit the nearer child first
 };
 
 /// The same tree packed for traversal: one entry per interior node, holding its two children's
