@@ -8,59 +8,18 @@
 #include <fstream>
 #include <sstream>
 
+#include "golden_diagnostics.h"
 #include "scene/load.h"
 
 using namespace strahl;
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-}
-
-std::string without_trailing_newlines(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-    return s;
-}
-
-/// The diagnostic for loading `scene`, with the directory prefix removed wherever it appears.
-std::string diagnostic_for(const fs::path& scene) {
-    std::string prefix = scene.parent_path().string() + "/";
-    std::string message;
-    try {
-        load_scene(scene.string());
-        return "(loaded without error)";
-    } catch (const InputError& e) {
-        message = e.diagnostic();
-    }
-    for (size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix)) {
-        message.erase(at, prefix.size());
-    }
-    return message;
-}
-
-}  // namespace
+using testing::read_text;
 
 TEST_CASE("diagnostics: every bad scene gives its expected message", "[diagnostics]") {
-    fs::path dir = fs::path(STRAHL_TEST_DATA_DIR) / "bad";
-    std::vector<fs::path> expected_files;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-        if (entry.path().extension() == ".expected") expected_files.push_back(entry.path());
-    }
-    std::sort(expected_files.begin(), expected_files.end());
-    CHECK(expected_files.size() >= 30);
-
-    for (const fs::path& expected_file : expected_files) {
-        fs::path scene = fs::path(expected_file).replace_extension(".scene");
-        INFO("scene: " << scene.filename().string());
-        REQUIRE(fs::exists(scene));
-        std::string expected = without_trailing_newlines(read_text(expected_file));
-        CHECK(diagnostic_for(scene) == expected);
-    }
+    size_t checked =
+        testing::check_golden_diagnostics(fs::path(STRAHL_TEST_DATA_DIR) / "bad", ".scene");
+    CHECK(checked >= 30);
 }
 
 TEST_CASE("diagnostics: a warning for an unused material and none for used ones", "[diagnostics]") {

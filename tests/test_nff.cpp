@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "golden_diagnostics.h"
 #include "scene/load.h"
 #include "scene/nff_reader.h"
 
@@ -58,18 +59,6 @@ const Material& material_of(const Scene& s, size_t prim) {
 
 double distance(const Vec3& a, const Vec3& b) {
     return glm::length(a - b);
-}
-
-std::string read_text(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-}
-
-std::string without_trailing_newlines(std::string s) {
-    while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();
-    return s;
 }
 
 fs::path spd_scene(const char* name) {
@@ -343,30 +332,10 @@ TEST_CASE("nff: a few errors spelled out", "[nff]") {
 }
 
 TEST_CASE("nff: every bad file gives its expected message", "[nff]") {
-    // tests/data/bad-nff/NAME.nff must fail to load with exactly NAME.expected, paths shown
-    // relative to that directory (as in test_diagnostics.cpp).
-    fs::path dir = fs::path(STRAHL_TEST_DATA_DIR) / "bad-nff";
-    std::vector<fs::path> expected_files;
-    for (const auto& entry : fs::directory_iterator(dir))
-        if (entry.path().extension() == ".expected") expected_files.push_back(entry.path());
-    std::sort(expected_files.begin(), expected_files.end());
-    CHECK(expected_files.size() >= 12);
-    for (const fs::path& expected_file : expected_files) {
-        fs::path file = fs::path(expected_file).replace_extension(".nff");
-        INFO("file: " << file.filename().string());
-        REQUIRE(fs::exists(file));
-        std::string expected = without_trailing_newlines(read_text(expected_file));
-        std::string message = "(loaded without error)";
-        try {
-            load_scene(file.string());
-        } catch (const InputError& e) {
-            message = e.diagnostic();
-        }
-        std::string prefix = dir.string() + "/";
-        for (size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix))
-            message.erase(at, prefix.size());
-        CHECK(message == expected);
-    }
+    // tests/data/bad-nff/NAME.nff must fail to load with exactly NAME.expected.
+    size_t checked =
+        testing::check_golden_diagnostics(fs::path(STRAHL_TEST_DATA_DIR) / "bad-nff", ".nff");
+    CHECK(checked >= 12);
 }
 
 TEST_CASE("nff: load_scene reads .nff files, whatever the case of the extension", "[nff]") {
