@@ -79,7 +79,9 @@ struct RayPairTest {
     }
 
     /// Bit c of the result is set when the ray meets child c within [lo, hi]; t_enter[c] is
-    /// where it enters.
+    /// where it enters. `kForward` (lo >= 0, every ray but a volume line) needs only the far
+    /// distance widened: a negative one means a box behind the ray whichever way it rounds.
+    template <bool kForward>
     int hits(const BvhPair& p, double lo, double hi, double t_enter[2]) const {
         Lanes t_lo{lo, lo}, t_hi{hi, hi};
         const Lanes zero{0.0, 0.0};
@@ -92,8 +94,12 @@ struct RayPairTest {
             __builtin_memcpy(&far, base + far_offset[a], sizeof far);
             Lanes t0 = (near - origin[a]) * inv_dir[a];
             Lanes t1 = (far - origin[a]) * inv_dir[a];
-            t0 *= t0 > zero ? near_widen : far_widen;
-            t1 *= t1 > zero ? far_widen : near_widen;
+            if constexpr (kForward) {
+                t1 *= far_widen;
+            } else {
+                t0 *= t0 > zero ? near_widen : far_widen;
+                t1 *= t1 > zero ? far_widen : near_widen;
+            }
             // A NaN compares false and leaves the bound as it was.
             t_lo = t0 > t_lo ? t0 : t_lo;
             t_hi = t1 < t_hi ? t1 : t_hi;
@@ -104,19 +110,10 @@ struct RayPairTest {
     }
 };
 
-/// Visits every leaf whose box the ray meets within `range`, nearer child first. `visit(first,
-/// count)` gets a leaf's slice of Bvh::order and returns false to stop the walk. `range` is
-/// re-read at every step, so a visitor that shrinks range.hi (closest hit) prunes the rest.
-template <class Visit>
-void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit) {
-    if (bvh.nodes.empty()) return;
-    RayBoxTest test(ray);
-    double t_root;
-    if (!test.hits(bvh.nodes[0].box, range.lo, range.hi, t_root)) return;
-    if (bvh.nodes[0].count > 0) {
-        visit(bvh.nodes[0].offset, bvh.nodes[0].count);
-        return;
-    }
+/// The walk below the root, for rays that start at t >= 0 (kForward) or not.
+template <bool kForward, class Visit>
+void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const Range& range,
+                    Visit&& visit) {
     RayPairTest pair_test(test);
     // An entry is a pair of children to test (count 0) or a leaf to visit, with the distance
     // where the ray enters it: one farther than the nearest hit found since is dropped.
@@ -137,7 +134,7 @@ void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit)
         }
         const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
         double t[2];
-        int mask = pair_test.hits(p, range.lo, range.hi, t);
+        int mask = pair_test.hits<kForward>(p, range.lo, range.hi, t);
         if (mask == 3) {
             // The nearer child goes on top, to be visited first.
             int near = t[0] <= t[1] ? 0 : 1;
@@ -148,6 +145,25 @@ void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit)
             stack[top++] = {p.index[c], p.count[c], t[c]};
         }
     }
+}
+
+/// Visits every leaf whose box the ray meets within `range`, nearer child first. `visit(first,
+/// count)` gets a leaf's slice of Bvh::order and returns false to stop the walk. `range` is
+/// re-read at every step, so a visitor that shrinks range.hi (closest hit) prunes the rest.
+template <class Visit>
+void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit) {
+    if (bvh.nodes.empty()) return;
+    RayBoxTest test(ray);
+    double t_root;
+    if (!test.hits(bvh.nodes[0].box, range.lo, range.hi, t_root)) return;
+    if (bvh.nodes[0].count > 0) {
+        visit(bvh.nodes[0].offset, bvh.nodes[0].count);
+        return;
+    }
+    if (range.lo >= 0.0)
+        traverse_pairs<true>(bvh, test, t_root, range, visit);
+    else
+        traverse_pairs<false>(bvh, test, t_root, range, visit);
 }
 
 }  // namespace strahl
