@@ -110,8 +110,9 @@ struct RayPairTest {
     }
 };
 
-/// The walk below the root, for rays that start at t >= 0 (kForward) or not.
-template <bool kForward, class Visit>
+/// The walk below the root, for rays that start at t >= 0 (kForward) or not, nearer child
+/// first (kOrdered, for the nearest hit) or in any order (shadow rays, crossings).
+template <bool kForward, bool kOrdered, class Visit>
 void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const Range& range,
                     Visit&& visit) {
     RayPairTest pair_test(test);
@@ -137,7 +138,7 @@ void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const
         int mask = pair_test.hits<kForward>(p, range.lo, range.hi, t);
         if (mask == 3) {
             // The nearer child goes on top, to be visited first.
-            int near = t[0] <= t[1] ? 0 : 1;
+            int near = kOrdered && t[1] < t[0] ? 1 : 0;
             stack[top++] = {p.index[1 - near], p.count[1 - near], t[1 - near]};
             stack[top++] = {p.index[near], p.count[near], t[near]};
         } else if (mask != 0) {
@@ -147,10 +148,12 @@ void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const
     }
 }
 
-/// Visits every leaf whose box the ray meets within `range`, nearer child first. `visit(first,
-/// count)` gets a leaf's slice of Bvh::order and returns false to stop the walk. `range` is
-/// re-read at every step, so a visitor that shrinks range.hi (closest hit) prunes the rest.
-template <class Visit>
+/// Visits every leaf whose box the ray meets within `range`. `visit(first, count)` gets a
+/// leaf's slice of Bvh::order and returns false to stop the walk. `range` is re-read at every
+/// step, so a visitor that shrinks range.hi prunes the rest. kOrdered visits nearer children
+/// first, which is what lets a nearest-hit search prune early; without it (shadow rays, all
+/// crossings) the order is the tree's, and a little cheaper.
+template <bool kOrdered = true, class Visit>
 void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit) {
     if (bvh.nodes.empty()) return;
     RayBoxTest test(ray);
@@ -161,9 +164,9 @@ void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit)
         return;
     }
     if (range.lo >= 0.0)
-        traverse_pairs<true>(bvh, test, t_root, range, visit);
+        traverse_pairs<true, kOrdered>(bvh, test, t_root, range, visit);
     else
-        traverse_pairs<false>(bvh, test, t_root, range, visit);
+        traverse_pairs<false, kOrdered>(bvh, test, t_root, range, visit);
 }
 
 }  // namespace strahl

@@ -12,7 +12,7 @@ namespace {
 /// Calls `fn(index, shape)` for every primitive that may meet the ray within `range`: those in
 /// the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. `fn`
 /// returns false to stop.
-template <class Fn>
+template <bool kOrdered, class Fn>
 void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range,
                     Fn&& fn) {
     const auto& prims = scene.primitives;
@@ -22,7 +22,7 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
         return;
     }
     bool go_on = true;
-    traverse(*bvh, ray, range, [&](std::int32_t first, int count) {
+    traverse<kOrdered>(*bvh, ray, range, [&](std::int32_t first, int count) {
         for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
             if (!fn(bvh->order[k], bvh->shapes[k])) return go_on = false;
         return true;
@@ -36,7 +36,7 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
 
 std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     std::optional<Hit> best;
-    for_candidates(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
+    for_candidates<true>(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
         // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
         if (auto hit = first_hit(shape, ray, range)) {
             range.hi = hit->t;
@@ -51,7 +51,7 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     double passed = 1.0;
     CrossingList crossings_buffer;
-    for_candidates(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
+    for_candidates<false>(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
         if (!first_hit(shape, ray, range)) return true;
         const Material& m =
             scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
@@ -70,12 +70,13 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
 
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
-    for_candidates(scene, bvh, line, Range::universe(), [&](std::int32_t i, const Shape& shape) {
-        size_t first = out.size();
-        crossings(shape, line, out);
-        for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
-        return true;
-    });
+    for_candidates<false>(scene, bvh, line, Range::universe(),
+                          [&](std::int32_t i, const Shape& shape) {
+                              size_t first = out.size();
+                              crossings(shape, line, out);
+                              for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
+                              return true;
+                          });
     // Sort by t, ties by primitive, so the order does not depend on the traversal.
     std::stable_sort(out.begin(), out.end(), [](const Crossing& a, const Crossing& b) {
         return a.t < b.t || (a.t == b.t && a.prim < b.prim);
