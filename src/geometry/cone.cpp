@@ -7,6 +7,7 @@
 
 #include "core/numeric.h"
 #include "geometry/axial.h"
+#include "geometry/chord.h"
 
 namespace strahl {
 
@@ -65,13 +66,8 @@ bool roots(const Cone& cone, const Frame& f, const Ray& ray, Roots& out) {
     return true;
 }
 
-struct Chord {
-    double t_in, t_out;
-    Part part_in, part_out;
-};
-
 /// The closed frustum's chord: {q <= 0} intersected with the slab between the caps.
-bool capped_chord(const Cone& cone, const Ray& ray, Chord& out, bool& touch) {
+bool capped_chord(const Cone& cone, const Ray& ray, Chord& out) {
     Frame f = frame(cone, ray);
     double s0 = -kInfinity, s1 = kInfinity;
     Part p0 = Part::surface, p1 = Part::surface;
@@ -115,11 +111,11 @@ bool capped_chord(const Cone& cone, const Ray& ray, Chord& out, bool& touch) {
             clip(r.t1, kInfinity);
     }
     if (lo > hi) return false;
-    out = {lo, hi, plo, phi};
+    out = {lo, hi, plo, phi, false};
     // A double root is a tangent only when a > 0; with a < 0 it is the apex of a line steeper
     // than the side, which passes into the solid there.
-    touch = (r.touch && has_roots && f.a > 0.0 && plo == Part::surface) ||
-            (hi - lo) * glm::length(ray.dir) <= kTouchRel * size_of(cone);
+    out.touch = (r.touch && has_roots && f.a > 0.0 && plo == Part::surface) ||
+                (hi - lo) * glm::length(ray.dir) <= kTouchRel * size_of(cone);
     return true;
 }
 
@@ -147,11 +143,8 @@ Cone make_cone(const Vec3& base, double base_radius, const Vec3& top, double top
 std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range) {
     if (c.capped) {
         Chord chord;
-        bool touch = false;
-        if (!capped_chord(c, ray, chord, touch) || touch) return std::nullopt;
-        if (range.surrounds(chord.t_in)) return Hit{chord.t_in, -1, chord.part_in};
-        if (range.surrounds(chord.t_out)) return Hit{chord.t_out, -1, chord.part_out};
-        return std::nullopt;
+        if (!capped_chord(c, ray, chord)) return std::nullopt;
+        return chord_hit(chord, range);
     }
     Frame f = frame(c, ray);
     Roots r;
@@ -164,14 +157,7 @@ std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range) {
 void crossings(const Cone& c, const Ray& line, CrossingList& out) {
     if (c.capped) {
         Chord chord;
-        bool touch = false;
-        if (!capped_chord(c, line, chord, touch)) return;
-        if (touch) {
-            out.push_back({0.5 * (chord.t_in + chord.t_out), CrossingKind::touch, chord.part_in});
-            return;
-        }
-        out.push_back({chord.t_in, CrossingKind::enter, chord.part_in});
-        out.push_back({chord.t_out, CrossingKind::exit, chord.part_out});
+        if (capped_chord(c, line, chord)) append_chord(chord, out);
         return;
     }
     Frame f = frame(c, line);

@@ -7,19 +7,11 @@
 
 #include "core/numeric.h"
 #include "geometry/axial.h"
+#include "geometry/chord.h"
 
 namespace strahl {
 
 namespace {
-
-/// An interval of the line with the part of the surface at each end.
-struct Chord {
-    double t_in = -kInfinity;
-    double t_out = kInfinity;
-    Part part_in = Part::surface;
-    Part part_out = Part::surface;
-    bool touch = false;
-};
 
 /// The line in the cylinder's frame: offsets along the axis and across it.
 struct AxisFrame {
@@ -102,10 +94,8 @@ Cylinder make_cylinder(const Vec3& base, const Vec3& top, double radius, Cylinde
 std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range) {
     Chord chord;
     if (c.kind == CylinderKind::capped) {
-        if (!capped_chord(c, ray, chord) || chord.touch) return std::nullopt;
-        if (range.surrounds(chord.t_in)) return Hit{chord.t_in, -1, chord.part_in};
-        if (range.surrounds(chord.t_out)) return Hit{chord.t_out, -1, chord.part_out};
-        return std::nullopt;
+        if (!capped_chord(c, ray, chord)) return std::nullopt;
+        return chord_hit(chord, range);
     }
     AxisFrame f = axis_frame(c, ray);
     if (!side_chord(c, f, ray, chord) || chord.touch) return std::nullopt;
@@ -120,13 +110,7 @@ std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range) {
 void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
     Chord chord;
     if (c.kind == CylinderKind::capped) {
-        if (!capped_chord(c, line, chord)) return;
-        if (chord.touch) {
-            out.push_back({0.5 * (chord.t_in + chord.t_out), CrossingKind::touch, chord.part_in});
-            return;
-        }
-        out.push_back({chord.t_in, CrossingKind::enter, chord.part_in});
-        out.push_back({chord.t_out, CrossingKind::exit, chord.part_out});
+        if (capped_chord(c, line, chord)) append_chord(chord, out);
         return;
     }
     AxisFrame f = axis_frame(c, line);
