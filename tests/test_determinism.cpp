@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "render/render.h"
+#include "scene_building.h"
 
 using namespace strahl;
 
@@ -14,17 +15,8 @@ constexpr int kWidth = 64;  // 4 × 3 tiles of 16 pixels, so 7 threads all get w
 constexpr int kHeight = 48;
 constexpr int kSamples = 4;
 
-int add_material(Scene& s, const Material& m) {
-    s.materials.push_back(m);
-    return static_cast<int>(s.materials.size()) - 1;
-}
-
-void add_shape(Scene& s, const Shape& shape, int material) {
-    Primitive p;
-    p.shape = shape;
-    p.material = material;
-    s.primitives.push_back(p);
-}
+using testing::add_material;
+using testing::add_shape;
 
 /// A checker floor, a mirror ball, a glass ball and a capped cylinder under two lights: every
 /// kind of ray the renderer casts.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/whitted.h"
+#include "scene_building.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -32,17 +33,8 @@ Material matte(Color color, double diffuse) {
     return m;
 }
 
-int add_material(Scene& s, const Material& m) {
-    s.materials.push_back(m);
-    return static_cast<int>(s.materials.size()) - 1;
-}
-
-void add_shape(Scene& s, const Shape& shape, int material) {
-    Primitive p;
-    p.shape = shape;
-    p.material = material;
-    s.primitives.push_back(p);
-}
+using testing::add_material;
+using testing::add_shape;
 
 void add_point_light(Scene& s, Vec3 position, double intensity, Color color = Color{1.0}) {
     Light l;

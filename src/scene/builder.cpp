@@ -26,6 +26,13 @@ std::string where(const SourceLoc& first, const SourceLoc& here) {
     return first.file == here.file ? lc : first.file + ":" + lc;
 }
 
+/// For statements a scene has at most one of: remembers where the first was, throws at a second.
+void only_once(std::optional<SourceLoc>& first, const SourceLoc& here, const std::string& what) {
+    if (first)
+        throw InputError(here, "second " + what + "; the first is at " + where(*first, here));
+    first = here;
+}
+
 bool before(const SourceLoc& a, const SourceLoc& b) {
     return a.line < b.line || (a.line == b.line && a.col < b.col);
 }
@@ -164,11 +171,7 @@ void Builder::statement(const syntax::Block& b, const syntax::File& f) {
 
 void Builder::image(const syntax::Block& b) {
     forbid_label(b);
-    if (image_at) {
-        throw InputError(b.loc,
-                         "second image statement; the first is at " + where(*image_at, b.loc));
-    }
-    image_at = b.loc;
+    only_once(image_at, b.loc, "image statement");
     BlockReader r(b, schema("image"));
     ImageSettings& s = scene.image;
     s.width = r.whole_number("width", s.width, 1, limits::kMaxImageSide);
@@ -182,10 +185,7 @@ void Builder::image(const syntax::Block& b) {
 
 void Builder::camera(const syntax::Block& b) {
     forbid_label(b);
-    if (camera_at) {
-        throw InputError(b.loc, "second camera; the first is at " + where(*camera_at, b.loc));
-    }
-    camera_at = b.loc;
+    only_once(camera_at, b.loc, "camera");
     BlockReader r(b, schema(b.name));
     Camera c;
     c.eye = r.vec3("eye");
@@ -244,11 +244,7 @@ void Builder::light(const syntax::Block& b) {
 
 void Builder::ambient(const syntax::Block& b) {
     forbid_label(b);
-    if (ambient_at) {
-        throw InputError(b.loc,
-                         "second ambient_light; the first is at " + where(*ambient_at, b.loc));
-    }
-    ambient_at = b.loc;
+    only_once(ambient_at, b.loc, "ambient_light");
     BlockReader r(b, schema("ambient_light"));
     Color color = r.color("color", Color{1.0});
     double intensity = r.number("intensity", 1.0, at_least(0.0));
