@@ -209,6 +209,8 @@ std::string describe(const Ray& r) {
 struct Comparison {
     int rays = 0, hits = 0, shadowed = 0, partly_lit = 0, crossings = 0;
     int hit_mismatch = 0, shadow_mismatch = 0, crossing_mismatch = 0;
+    int cache_tries = 0;         // shadow rays that started with a cached blocker
+    std::int32_t occluder = -1;  // the shadow cache, carried from ray to ray as in a render
     std::string first_failure;
 
     void fail(int& counter, const std::string& what, const Ray& r) {
@@ -240,6 +242,15 @@ void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
         double a = shadow_transmission(scene, nullptr, ray, Range{0.0, reach});
         double b = shadow_transmission(scene, &bvh, ray, Range{0.0, reach});
         if (a != b) c.fail(c.shadow_mismatch, "shadow_transmission differs", ray);
+        // A stale cached blocker (from an earlier, unrelated ray) must not change the answer.
+        c.cache_tries += c.occluder >= 0 ? 1 : 0;
+        double cached = shadow_transmission(scene, &bvh, ray, Range{0.0, reach}, &c.occluder);
+        if (cached != b) c.fail(c.shadow_mismatch, "shadow_transmission with cache differs", ray);
+        if (c.occluder >= 0 &&
+            scene.materials[static_cast<size_t>(
+                                scene.primitives[static_cast<size_t>(c.occluder)].material)]
+                    .transparency > 0.0)
+            c.fail(c.shadow_mismatch, "the shadow cache holds a transparent primitive", ray);
         c.shadowed += a == 0.0 ? 1 : 0;
         c.partly_lit += a > 0.0 && a < 1.0 ? 1 : 0;
     }
@@ -387,6 +398,7 @@ void check_spd_scene(const char* name) {
     CHECK(c.hits > kRaysPerScene / 4);
     CHECK(c.shadowed > 0);
     CHECK(c.partly_lit > 0);
+    CHECK(c.cache_tries > 0);
 }
 
 void check_random_scene(int count) {

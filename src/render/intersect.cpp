@@ -48,7 +48,11 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
     return best;
 }
 
-double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
+double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
+                           std::int32_t* occluder) {
+    if (occluder && *occluder >= 0 &&
+        first_hit(scene.primitives[static_cast<size_t>(*occluder)].shape, ray, range))
+        return 0.0;
     double passed = 1.0;
     CrossingList crossings_buffer;
     for_candidates<false>(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
@@ -57,6 +61,7 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
             scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
         if (m.transparency <= 0.0) {
             passed = 0.0;
+            if (occluder) *occluder = i;
             return false;
         }
         crossings_buffer.clear();

@@ -21,7 +21,11 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 /// surface (the walk stops at the first one); each crossing of a transparent surface multiplies
 /// it by that material's transparency. The product does not depend on the order (up to the
 /// last bit, which can differ between the BVH and the loop), so no sorting is needed.
-double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range);
+/// `occluder`, if given, names an opaque primitive to try first (-1: none) and is set to the
+/// opaque primitive that blocked this ray: a cache of the last blocker, which never changes
+/// the result.
+double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
+                           std::int32_t* occluder = nullptr);
 
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive
 /// order), each tagged with its primitive.

@@ -70,7 +70,9 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     std::atomic<bool> failed{false};
 
     auto render_tiles = [&](size_t id) {
-        TraceContext ctx{scene, counts[id], &bvh};
+        std::vector<std::int32_t> occluders(
+            scene.lights.size() * static_cast<size_t>(settings.max_depth + 1), -1);
+        TraceContext ctx{scene, counts[id], &bvh, occluders.data()};
         const double inv_samples = 1.0 / static_cast<double>(samples.size());
         for (size_t t = next_tile++; t < tiles.size(); t = next_tile++) {
             if (failed.load(std::memory_order_relaxed)) break;

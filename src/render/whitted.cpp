@@ -14,9 +14,11 @@ namespace {
 
 /// Direct light from every light source, with a shadow ray each.
 Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Material& m,
-                   const Color& base, const Vec3& to_eye) {
+                   const Color& base, const Vec3& to_eye, int depth) {
     Color sum{0.0};
-    for (const Light& light : ctx.scene.lights) {
+    const auto& lights = ctx.scene.lights;
+    for (size_t li = 0; li < lights.size(); ++li) {
+        const Light& light = lights[li];
         Vec3 to_light;
         double reach;  // the shadow ray's t_max, with to_light unnormalised for point lights
         if (light.kind == LightKind::point) {
@@ -34,7 +36,11 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
         Vec3 origin = offset_origin(sp.point, sp.facing, l);
         Ray shadow{origin, light.kind == LightKind::point ? light.position - origin : l};
         ++ctx.counts.shadow;
-        double passed = shadow_transmission(ctx.scene, ctx.bvh, shadow, Range{0.0, reach});
+        std::int32_t* occluder =
+            ctx.occluders ? ctx.occluders + static_cast<size_t>(depth) * lights.size() + li
+                          : nullptr;
+        double passed =
+            shadow_transmission(ctx.scene, ctx.bvh, shadow, Range{0.0, reach}, occluder);
         if (passed <= 0.0) continue;
         Color local = m.diffuse * n_dot_l * base;
         if (m.specular > 0.0) {
@@ -59,7 +65,7 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight) {
     Vec3 to_eye = -d;
     Color base = surface_color(m, sp.point, sp.normal);
 
-    Color result = scene.ambient * m.ambient * base + direct_light(ctx, sp, m, base, to_eye);
+    Color result = scene.ambient * m.ambient * base + direct_light(ctx, sp, m, base, to_eye, depth);
     if (depth >= scene.image.max_depth) return result;
 
     // Split the transparent share between reflection and refraction by Fresnel (unless the

@@ -3,6 +3,8 @@
 // out for students in docs/rendering.md.
 #pragma once
 
+#include <cstdint>
+
 #include "accel/bvh.h"
 #include "core/ray.h"
 #include "render/ray_counts.h"
@@ -10,10 +12,16 @@
 
 namespace strahl {
 
+/// One thread's view of a render. `occluders` is the shadow cache (Haines and Greenberg's
+/// light buffer in its simplest form): for each light and depth, the opaque primitive that last
+/// blocked a shadow ray, tried before the BVH walk. Neighbouring rays are mostly blocked by the
+/// same object; an opaque blocker gives 0 whichever one is found, so the image does not change.
 struct TraceContext {
     const Scene& scene;
     RayCounts& counts;
     const Bvh* bvh = nullptr;  ///< the scene's BVH; null: plain loops over the primitives
+    /// lights × (max depth + 1) entries, -1 = none yet; null: no cache
+    std::int32_t* occluders = nullptr;
 };
 
 /// Radiance arriving along `ray` (not counted here: the caller counts its own ray by kind).
