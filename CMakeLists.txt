@@ -28,6 +28,7 @@ find_package(Threads REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
 # Debian's OpenImageIO target names /usr/include/opencv4, which does not exist without OpenCV.
 foreach(oiio_target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)

@@ -4,12 +4,16 @@
 add_library(strahl_core STATIC
     accel/bvh.cpp
     core/diag.cpp
+    core/quartic.cpp
+    core/parallel.cpp
+    geometry/box.cpp
     geometry/cone.cpp
     geometry/cylinder.cpp
     geometry/plane.cpp
     geometry/polygon.cpp
     geometry/shape.cpp
     geometry/sphere.cpp
+    geometry/torus.cpp
     geometry/triangle.cpp
     scene/block_reader.cpp
     scene/builder.cpp
@@ -27,9 +31,16 @@ add_library(strahl_core STATIC
     render/sampling.cpp
     render/surface.cpp
     render/whitted.cpp
+    volume/estimate.cpp
+    volume/exact_volume.cpp
+    volume/map_image.cpp
+    volume/measure.cpp
+    volume/segments.cpp
+    volume/thickness_map.cpp
+    volume/view.cpp
 )
 target_include_directories(strahl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads PRIVATE strahl_options)
+target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads PRIVATE fmt::fmt strahl_options)
 target_compile_features(strahl_core PUBLIC cxx_std_20)
 
 # The output formats and the sRGB curve need no image library.
@@ -54,10 +65,11 @@ add_executable(strahl
     app/main.cpp
     app/progress.cpp
     app/render_command.cpp
+    app/volume_command.cpp
     io/image_module.cpp
 )
 target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
-    ${CMAKE_DL_LIBS} strahl_options)
+    nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} strahl_options)
 add_dependencies(strahl strahl_io_module)
 # Bind every symbol at start-up: while the image module loads, the dynamic loader holds its
 # lock, and a worker thread's first call through a lazily bound PLT entry (libm's pow, say)

@@ -8,6 +8,7 @@ add_library(strahl_test_main OBJECT main.cpp)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
 
 add_executable(strahl_tests
+    test_box.cpp
     test_bvh.cpp
     test_camera.cpp
     test_cone.cpp
@@ -20,13 +21,16 @@ add_executable(strahl_tests
     test_parser.cpp
     test_plane.cpp
     test_polygon.cpp
+    test_quartic.cpp
     test_reintersect.cpp
     test_sampling.cpp
     test_scene_builder.cpp
     test_shading.cpp
     test_spd_counts.cpp
+    test_torus.cpp
     test_triangle.cpp
     test_sphere.cpp
+    test_volume.cpp
 )
 target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)
 target_compile_definitions(strahl_tests PRIVATE
@@ -46,8 +50,9 @@ target_compile_definitions(strahl_image_tests PRIVATE STRAHL_SOURCE_DIR="${PROJE
 catch_discover_tests(strahl_image_tests TEST_PREFIX "image: ")
 
 # The command line, by running the strahl executable as a user would.
-add_executable(strahl_cli_tests test_cli.cpp)
-target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main strahl_options)
+add_executable(strahl_cli_tests test_cli.cpp test_cli_volume.cpp)
+target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main nlohmann_json::nlohmann_json
+    strahl_options)
 target_compile_definitions(strahl_cli_tests PRIVATE STRAHL_EXECUTABLE="$<TARGET_FILE:strahl>")
 add_dependencies(strahl_cli_tests strahl)
 catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")

@@ -315,20 +315,20 @@ Scene random_scene(int count, std::uint64_t seed) {
         int material = static_cast<int>(uniform(rng, 0.0, 4.0));
         Vec3 c = point();
         Shape shape;
-        switch (i % 9) {
+        switch (i % 11) {
             case 0: shape = Sphere{c, size()}; break;
             case 1:
             case 2: {
                 Vec3 h = size() * random_unit(rng);
                 shape = make_cylinder(c - h, c + h, 0.5 * size(),
-                                      i % 9 == 1 ? CylinderKind::capped : CylinderKind::open);
+                                      i % 11 == 1 ? CylinderKind::capped : CylinderKind::open);
                 break;
             }
             case 3:
             case 4: {
                 Vec3 h = size() * random_unit(rng);
                 double rt = i % 2 == 0 ? 0.0 : 0.3 * size();
-                shape = make_cone(c - h, 0.6 * size(), c + h, rt, i % 9 == 3);
+                shape = make_cone(c - h, 0.6 * size(), c + h, rt, i % 11 == 3);
                 break;
             }
             case 5: {
@@ -358,6 +358,16 @@ Scene random_scene(int count, std::uint64_t seed) {
                      {Vec2{0, 0}, Vec2{3, 0}, Vec2{3, 1}, Vec2{1, 1}, Vec2{1, 3}, Vec2{0, 3}})
                     pts.push_back(c + 0.5 * r * (q.x * u + q.y * v));
                 shape = make_polygon(pts);
+                break;
+            }
+            case 8: {
+                Vec3 h{size(), size(), size()};
+                shape = Box{c - 0.5 * h, c + 0.5 * h};
+                break;
+            }
+            case 9: {
+                double major = size();
+                shape = Torus{c, random_unit(rng), major, major * uniform(rng, 0.1, 0.8)};
                 break;
             }
             default: {

@@ -12,56 +12,12 @@
 #include <sstream>
 #include <string>
 
+#include "cli_sandbox.h"
+
 namespace fs = std::filesystem;
+using namespace cli_sandbox;
 
 namespace {
-
-const std::string kStrahl = STRAHL_EXECUTABLE;
-
-struct Result {
-    int code = -1;
-    std::string out, err;
-};
-
-struct Sandbox {
-    fs::path dir;
-    Sandbox() {
-        static int counter = 0;
-        dir = fs::temp_directory_path() /
-              ("strahl-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-        fs::create_directories(dir);
-    }
-    ~Sandbox() { fs::remove_all(dir); }
-
-    fs::path write(const std::string& name, const std::string& text) const {
-        fs::path p = dir / name;
-        std::ofstream(p) << text;
-        return p;
-    }
-    /// Runs a shell command line inside the sandbox folder, capturing both streams.
-    Result run(const std::string& command) const {
-        std::string line = "cd '" + dir.string() + "' && " + command + " >stdout.txt 2>stderr.txt";
-        int status = std::system(line.c_str());
-        Result r;
-        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        r.out = read("stdout.txt");
-        r.err = read("stderr.txt");
-        fs::remove(dir / "stdout.txt");
-        fs::remove(dir / "stderr.txt");
-        return r;
-    }
-    std::string read(const std::string& name) const {
-        std::ifstream in(dir / name, std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
-    bool exists(const std::string& name) const { return fs::exists(dir / name); }
-    size_t file_count() const {
-        return static_cast<size_t>(
-            std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
-    }
-};
 
 const char* kSmallScene = R"(
 image { width 40 height 30 samples 1 background 0.2 0.3 0.5 }
@@ -73,10 +29,6 @@ plane { point 0 0 0 normal 0 1 0 material { checker { even 1 1 1 odd 0.1 0.1 0.1
 sphere { center -0.6 0.5 0 radius 0.5 material "mirror" }
 sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
 )";
-
-std::string strahl(const std::string& args) {
-    return "'" + kStrahl + "' " + args;
-}
 
 /// Whether some line of `text` matches `pattern` as a whole.
 bool has_line(const std::string& text, const std::string& pattern) {
@@ -232,15 +184,14 @@ TEST_CASE("a progress bar appears when stderr is a terminal", "[cli]") {
     // `script` (util-linux) runs the command on a pseudo-terminal and records what it shows.
     Sandbox box;
     box.write("small.scene", kSmallScene);
-    Result r = box.run("script -qec \"" + strahl("render small.scene -o p.png") +
-                       "\" /dev/null");
+    Result r = box.run("script -qec \"" + strahl("render small.scene -o p.png") + "\" /dev/null");
     REQUIRE(r.code == 0);
     CHECK(r.out.find("rendering [") != std::string::npos);
     CHECK(r.out.find("100%") != std::string::npos);
     CHECK(r.out.find("left") != std::string::npos);
     // --quiet: no bar even on a terminal.
-    Result q = box.run("script -qec \"" + strahl("render small.scene -o q.png -q") +
-                       "\" /dev/null");
+    Result q =
+        box.run("script -qec \"" + strahl("render small.scene -o q.png -q") + "\" /dev/null");
     REQUIRE(q.code == 0);
     CHECK(q.out.find("rendering [") == std::string::npos);
 }

@@ -1,5 +1,6 @@
 // Property test (pbrt's Reintersect): a ray leaving a surface must not hit that surface again,
-// for every shape kind at scales 1e-3 to 1e4, near the origin and far from it.
+// for every shape kind at scales 1e-3 to 1e4, near the origin and far from it. (Cones have
+// their own harness in test_cone.cpp.)
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -32,7 +33,7 @@ constexpr double kDistRel = 1e-9;       // error allowed on the far-side distanc
                                         // of what the start offset can explain:
 constexpr double kOffsetBudget = 1e-8;  // the largest start offset accepted, × (1 + max|p|)
 
-enum class Kind { sphere, capped, open, infinite, plane };
+enum class Kind { sphere, capped, open, infinite, plane, box, torus };
 
 const char* kind_name(Kind k) {
     switch (k) {
@@ -41,6 +42,8 @@ const char* kind_name(Kind k) {
         case Kind::open: return "open cylinder";
         case Kind::infinite: return "infinite cylinder";
         case Kind::plane: return "plane";
+        case Kind::box: return "box";
+        case Kind::torus: return "torus";
     }
     return "?";
 }
@@ -67,6 +70,15 @@ Shape random_shape(Kind kind, double size, bool far, std::mt19937_64& rng) {
     double radius = size * uniform(rng, 0.5, 1.5);
     if (kind == Kind::sphere) return Sphere{centre, radius};
     if (kind == Kind::plane) return Plane{centre, random_unit(rng)};
+    if (kind == Kind::box) {
+        Vec3 half{size * uniform(rng, 0.5, 1.5), size * uniform(rng, 0.5, 1.5),
+                  size * uniform(rng, 0.5, 1.5)};
+        return Box{centre - half, centre + half};
+    }
+    if (kind == Kind::torus) {
+        double major = size * uniform(rng, 0.8, 1.5);
+        return Torus{centre, random_unit(rng), major, major * uniform(rng, 0.2, 0.6)};
+    }
     Vec3 half_axis = 0.5 * size * uniform(rng, 1.0, 3.0) * random_unit(rng);
     CylinderKind ck = kind == Kind::capped ? CylinderKind::capped
                       : kind == Kind::open ? CylinderKind::open
@@ -77,6 +89,8 @@ Shape random_shape(Kind kind, double size, bool far, std::mt19937_64& rng) {
 Vec3 shape_centre(const Shape& s) {
     if (auto* sp = std::get_if<Sphere>(&s)) return sp->center;
     if (auto* pl = std::get_if<Plane>(&s)) return pl->point;
+    if (auto* b = std::get_if<Box>(&s)) return 0.5 * (b->lo + b->hi);
+    if (auto* t = std::get_if<Torus>(&s)) return t->center;
     const auto& c = std::get<Cylinder>(s);
     return 0.5 * (c.base + c.top);
 }
@@ -88,6 +102,7 @@ struct Expected {
     bool hit = false;
     double t = 0.0;
     Part part = Part::surface;
+    double far_cosine = 1.0;  ///< |d·n| at the expected hit, where that limits the precision
 };
 
 Expected no_hit() {
@@ -110,18 +125,97 @@ double side_exit(const Cylinder& c, const Vec3& p, const Vec3& d) {
     return (-qd + std::sqrt(qd * qd + dd * inside)) / dd;
 }
 
+/// Distance from inside the box (or on its surface) to where the ray along d leaves it, and
+/// through which face; a tie of two faces is not judged.
+Expected box_exit(const Box& b, const Vec3& p, const Vec3& d, double size) {
+    double best = kInfinity, second = kInfinity;
+    Part face = Part::surface;
+    for (int k = 0; k < 3; ++k) {
+        if (d[k] == 0.0) continue;
+        double t = ((d[k] > 0.0 ? b.hi[k] : b.lo[k]) - p[k]) / d[k];
+        if (t < best) {
+            second = best;
+            best = t;
+            face = box_face(k, d[k] > 0.0);
+        } else if (t < second) {
+            second = t;
+        }
+    }
+    if (second - best < kEdgeRel * size) return {};
+    return hit_at(best, face);
+}
+
+/// Distance to a torus's surface, negative inside: from the tube's middle circle, less r.
+/// It changes by at most the distance moved, so a step of that size never passes the surface.
+double torus_distance(const Torus& t, const Vec3& from_centre) {
+    double h = glm::dot(from_centre, t.axis);
+    double rho = glm::length(from_centre - h * t.axis);
+    return std::hypot(rho - t.major, h) - t.minor;
+}
+
+/// The outward unit normal of the torus at a point of its surface (from the middle circle).
+Vec3 torus_normal(const Torus& t, const Vec3& from_centre) {
+    Vec3 radial = from_centre - glm::dot(from_centre, t.axis) * t.axis;
+    return glm::normalize(from_centre - t.major * glm::normalize(radial));
+}
+
+/// What a ray leaving the torus at p along the unit d meets next, by sphere tracing the
+/// distance function, then Newton on it; the torus is not convex, so outward rays may meet it
+/// again. Not judged: rays that run along the surface they leave, rays that come back within
+/// kEdgeRel of the surface without crossing it, and crossings flatter than kMinCos.
+Expected torus_next(const Torus& tor, const Vec3& p, const Vec3& d, double size) {
+    const Vec3 q = p - tor.center;
+    const double near = kEdgeRel * size;
+    const double t_max = 2.0 * (tor.major + tor.minor) + near;
+    auto distance = [&](double t) { return std::abs(torus_distance(tor, q + t * d)); };
+    double t = near;
+    // Away from the surface the ray starts on.
+    for (double dist = distance(t); dist <= near; dist = distance(t)) {
+        if (t > 1e3 * near) return {};
+        t += std::max(dist, 1e-3 * near);
+    }
+    // Steps of the distance never pass the surface; near it again, it is met or brushed.
+    bool close = false;
+    for (int step = 0; step < 100000 && t < t_max; ++step) {
+        double dist = distance(t);
+        if (dist <= 1e-3 * near) {
+            for (int k = 0; k < 3; ++k) {
+                Vec3 x = q + t * d;
+                t -= torus_distance(tor, x) / glm::dot(torus_normal(tor, x), d);
+            }
+            double cosine = std::abs(glm::dot(torus_normal(tor, q + t * d), d));
+            if (cosine < kMinCos) return {};
+            Expected e = hit_at(t, Part::surface);
+            e.far_cosine = cosine;
+            return e;
+        }
+        if (close && dist > near) return {};  // brushed past
+        close = dist <= near;
+        t += dist;
+    }
+    return t < t_max ? Expected{} : no_hit();
+}
+
 Expected expected_next(const Shape& shape, const Vec3& p, Part part, const Vec3& n, const Vec3& d,
                        double size) {
-    // Leaving outwards: every solid here is convex, the open tube is part of a convex
+    double cosine = -glm::dot(d, n);
+    if (auto* tor = std::get_if<Torus>(&shape)) {
+        if (std::abs(cosine) < kMinCos) return {};
+        return torus_next(*tor, p, d, size);
+    }
+    // Leaving outwards: every other solid here is convex, the open tube is part of a convex
     // boundary, and a plane is crossed once. Nothing can be hit.
     if (glm::dot(d, n) > 0.0) return no_hit();
     if (std::holds_alternative<Plane>(shape)) return no_hit();
-    double cosine = -glm::dot(d, n);
     if (cosine < kMinCos) return {};
 
     double t = 0.0;
     Part next = Part::surface;
-    if (auto* s = std::get_if<Sphere>(&shape)) {
+    if (auto* b = std::get_if<Box>(&shape)) {
+        Expected e = box_exit(*b, p, d, size);
+        if (!e.judged || e.t < kMinExpected * size) return {};
+        return e;
+    } else if (auto* s = std::get_if<Sphere>(&shape)) {
         t = 2.0 * s->radius * cosine;  // the chord
     } else {
         const auto& c = std::get<Cylinder>(shape);
@@ -264,7 +358,7 @@ Tally run_case(Kind kind, int scale_index, bool far) {
         if (ok && e.hit) {
             // Starting δ off the surface changes a chord met at cosine c by at most δ/c.
             double delta = kOffsetBudget * (1.0 + max_abs_component(point));
-            double cosine = std::abs(glm::dot(d, normal));
+            double cosine = std::min(std::abs(glm::dot(d, normal)), e.far_cosine);
             double tol = kDistRel * size + 2.0 * delta / cosine;
             ok = std::abs(next->t - e.t) <= tol && next->part == e.part;
         }
@@ -309,4 +403,10 @@ TEST_CASE("reintersect: infinite cylinder", "[reintersect]") {
 }
 TEST_CASE("reintersect: plane", "[reintersect]") {
     check_kind(Kind::plane);
+}
+TEST_CASE("reintersect: box", "[reintersect][box]") {
+    check_kind(Kind::box);
+}
+TEST_CASE("reintersect: torus", "[reintersect][torus]") {
+    check_kind(Kind::torus);
 }

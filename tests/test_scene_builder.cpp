@@ -412,3 +412,34 @@ polygon { vertices 0 0 0  2 0 0  2 1 0  1 1 0  1 2 0  0 2 0 }
     CHECK(poly.vertices.size() == 6);
     CHECK(poly.normal == Vec3{0, 0, 1});  // counter-clockwise seen from +z
 }
+
+TEST_CASE("builder: boxes and tori", "[builder]") {
+    Scene s = load(std::string(kCamera) + R"(
+box "crate" { min -1 0 -1  max 1 2 0.5 }
+torus { center 0 1 0  major 2  minor 0.5 }
+torus "ring" { center 1 2 3  axis 0 0 4  major 1  minor 0.25  material { color 1 0 0 } }
+)");
+    REQUIRE(s.primitives.size() == 3);
+    const auto& box = std::get<Box>(s.primitives[0].shape);
+    CHECK(box.lo == Vec3{-1, 0, -1});
+    CHECK(box.hi == Vec3{1, 2, 0.5});
+    CHECK(s.primitives[0].name == "crate");
+    const auto& plain = std::get<Torus>(s.primitives[1].shape);
+    CHECK(plain.center == Vec3{0, 1, 0});
+    CHECK(plain.axis == Vec3{0, 1, 0});  // the default
+    CHECK(plain.major == 2.0);
+    CHECK(plain.minor == 0.5);
+    const auto& ring = std::get<Torus>(s.primitives[2].shape);
+    CHECK(ring.axis == Vec3{0, 0, 1});  // normalised
+    CHECK(s.primitives[2].material != 0);
+
+    CHECK(load_error("box { min 0 0 0  max 1 1 0 }")
+              .find("t.scene:1:18: error: 'max' must be greater than 'min' on every axis, but z "
+                    "goes from 0 to 0") == 0);
+    CHECK(load_error("torus { center 0 0 0  major 1  minor 2 }")
+              .find("t.scene:1:32: error: 'minor' (2) must be less than 'major' (1)") == 0);
+    CHECK(load_error("torus { center 0 0 0  major 1  minor 0 }")
+              .find("t.scene:1:38: error: 'minor' must be greater than 0, got 0") == 0);
+    CHECK(load_error("torus { center 0 0 0  axis 0 0 0  major 1  minor 0.5 }")
+              .find("t.scene:1:23: error: 'axis' must not be zero") == 0);
+}

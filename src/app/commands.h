@@ -9,4 +9,7 @@ namespace strahl {
 /// `strahl render`: registers the subcommand; the returned function runs it.
 std::function<int()> add_render_command(CLI::App& app);
 
+/// `strahl volume`.
+std::function<int()> add_volume_command(CLI::App& app);
+
 }  // namespace strahl

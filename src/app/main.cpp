@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
     using namespace strahl;
-    CLI::App app{"strahl: an educational Whitted raytracer", "strahl"};
+    CLI::App app{"strahl: an educational Whitted raytracer, and volumes by ray casting", "strahl"};
     app.set_version_flag("--version", std::string("strahl ") + STRAHL_VERSION);
     app.require_subcommand(1);
     app.footer("Run 'strahl COMMAND --help' for a command's options.");
@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
     auto render = add_render_command(app);
     commands.emplace_back(app.get_subcommand("render"), render);
+    auto volume = add_volume_command(app);
+    commands.emplace_back(app.get_subcommand("volume"), volume);
 
     try {
         app.parse(argc, argv);

@@ -15,6 +15,13 @@ inline constexpr double kTouchRel = 1e-6;
 /// |d·n| <= kParallelRel·|d|·|n| means the ray runs parallel to a plane or an axis.
 inline constexpr double kParallelRel = 1e-12;
 
+/// A quadratic factor of a quartic whose discriminant is below zero by at most this, with the
+/// roots scaled to about 1, has a double root rather than a complex pair: Ferrari's factors
+/// carry rounding errors near 1e-14 there, and a pair this close to real has imaginary parts
+/// under 1e-6 of the roots' size, so a line tangent to a torus stays a touch instead of
+/// vanishing.
+inline constexpr double kQuarticDoubleRel = 1e-12;
+
 /// Secondary rays start this far off the surface, scaled by the hit point's magnitude
 /// (mitsuba's (1 + max|p|)·ε), so the offset is right at every scale of the scene.
 inline constexpr double kOffsetRel = 1e-9;
@@ -32,6 +39,11 @@ inline constexpr double kPlanarRel = 1e-6;
 /// The solid checker pattern is evaluated this fraction of a square below the surface, so a
 /// plane lying exactly on a checker boundary gets one colour, not noise.
 inline constexpr double kCheckerNudge = 1e-6;
+
+/// Two crossings of bare surfaces (mesh triangles, polygons) of the same kind closer than this,
+/// relative to (1 + |t|), are one crossing reported twice: a line through an edge or a vertex
+/// that several triangles share. Watertight triangle tests agree on such points to a few ulps.
+inline constexpr double kSameCrossingRel = 1e-10;
 
 /// Move a point off a surface along its normal, to the side `towards` points to.
 inline Vec3 offset_origin(const Vec3& p, const Vec3& normal, const Vec3& towards) {

@@ -22,6 +22,11 @@ struct Bounds {
         lo = glm::min(lo, b.lo);
         hi = glm::max(hi, b.hi);
     }
+    /// Whether the two boxes share any point (touching counts).
+    bool overlaps(const Bounds& b) const {
+        return lo.x <= b.hi.x && b.lo.x <= hi.x && lo.y <= b.hi.y && b.lo.y <= hi.y &&
+               lo.z <= b.hi.z && b.lo.z <= hi.z;
+    }
     static Bounds infinite() { return {Vec3{-kInfinity}, Vec3{kInfinity}}; }
 };
 

@@ -6,8 +6,20 @@
 
 namespace strahl {
 
-/// Which face of a primitive was hit (a cylinder's side or one of its caps).
-enum class Part : std::uint8_t { surface = 0, cap_base = 1, cap_top = 2 };
+/// Which face of a primitive was hit: a cylinder's or cone's side or one of its caps, or one
+/// of a box's six faces (at the low or the high end of an axis), so shading can project the
+/// point onto that face exactly.
+enum class Part : std::uint8_t {
+    surface = 0,
+    cap_base = 1,
+    cap_top = 2,
+    face_x_lo = 3,
+    face_x_hi = 4,
+    face_y_lo = 5,
+    face_y_hi = 6,
+    face_z_lo = 7,
+    face_z_hi = 8,
+};
 
 struct Hit {
     double t = 0.0;

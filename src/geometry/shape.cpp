@@ -20,6 +20,8 @@ bool is_solid(const Shape& shape) {
                           [](const Plane&) { return true; },
                           [](const Triangle&) { return false; },
                           [](const Polygon&) { return false; },
+                          [](const Box&) { return true; },
+                          [](const Torus&) { return true; },
                       },
                       shape);
 }
@@ -41,6 +43,8 @@ const char* shape_name(const Shape& shape) {
                           [](const Plane&) { return "plane"; },
                           [](const Triangle&) { return "triangle"; },
                           [](const Polygon&) { return "polygon"; },
+                          [](const Box&) { return "box"; },
+                          [](const Torus&) { return "torus"; },
                       },
                       shape);
 }

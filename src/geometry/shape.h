@@ -4,16 +4,18 @@
 
 #include <variant>
 
+#include "geometry/box.h"
 #include "geometry/cone.h"
 #include "geometry/cylinder.h"
 #include "geometry/plane.h"
 #include "geometry/polygon.h"
 #include "geometry/sphere.h"
+#include "geometry/torus.h"
 #include "geometry/triangle.h"
 
 namespace strahl {
 
-using Shape = std::variant<Sphere, Cylinder, Cone, Plane, Triangle, Polygon>;
+using Shape = std::variant<Sphere, Cylinder, Cone, Plane, Triangle, Polygon, Box, Torus>;
 
 /// Nearest hit with t strictly inside `range` (rendering). Touches are not hits.
 inline std::optional<Hit> first_hit(const Shape& shape, const Ray& ray, Range range) {

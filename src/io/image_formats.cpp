@@ -46,15 +46,6 @@ void check_output_path(const std::string& path) {
                          supported_output_formats() + ")");
 }
 
-float srgb_from_linear(float v) {
-    v = std::clamp(v, 0.0f, 1.0f);
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
-}
-
-float linear_from_srgb(float v) {
-    return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-}
-
 unsigned char encode_srgb8(float linear) {
     return static_cast<unsigned char>(std::lround(255.0f * srgb_from_linear(linear)));
 }

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "core/srgb.h"
+
 namespace strahl {
 
 struct FormatInfo {
@@ -24,8 +26,5 @@ std::string supported_output_formats();
 
 /// The 8-bit value strahl writes for a linear value: round(255 · sRGB(clamp(v, 0, 1))).
 unsigned char encode_srgb8(float linear);
-/// The sRGB transfer curve and its inverse, on [0, 1].
-float srgb_from_linear(float v);
-float linear_from_srgb(float v);
 
 }  // namespace strahl

@@ -159,7 +159,7 @@ void Builder::statement(const syntax::Block& b, const syntax::File& f) {
     if (n == "ambient_light") return ambient(b);
     if (n == "material") return named_material(b);
     if (n == "sphere" || n == "cylinder" || n == "cone" || n == "plane" || n == "triangle" ||
-        n == "polygon")
+        n == "polygon" || n == "box" || n == "torus")
         return shape(b, f);
     if (n == "include") {
         throw InputError(b.loc,
@@ -287,6 +287,41 @@ Cone read_cone(BlockReader& r) {
     return make_cone(base, base_radius, top, top_radius, !open);
 }
 
+Box read_box(BlockReader& r) {
+    Box b;
+    b.lo = r.vec3("min");
+    b.hi = r.vec3("max");
+    for (int k = 0; k < 3; ++k) {
+        if (!(b.lo[k] < b.hi[k])) {
+            throw InputError(r.loc("max"), "'max' must be greater than 'min' on every axis, but " +
+                                               std::string(1, "xyz"[k]) + " goes from " +
+                                               format_number(b.lo[k]) + " to " +
+                                               format_number(b.hi[k]));
+        }
+    }
+    return b;
+}
+
+Torus read_torus(BlockReader& r) {
+    Torus t;
+    t.center = r.vec3("center");
+    std::optional<Vec3> axis = unit(r.vec3("axis", t.axis));
+    if (!axis) throw InputError(r.loc("axis"), "'axis' must not be zero");
+    t.axis = *axis;
+    t.major = r.number("major", t.major, greater_than(0.0));
+    t.minor = r.number("minor", t.minor, greater_than(0.0));
+    // Only a ring torus has an inside that one quartic describes: with minor >= major the
+    // tube passes through the axis and the surface folds into itself (horn, spindle).
+    if (!(t.minor < t.major)) {
+        throw InputError(r.loc("minor"), "'minor' (" + format_number(t.minor) +
+                                             ") must be less than 'major' (" +
+                                             format_number(t.major) +
+                                             "): horn and spindle tori, whose tube reaches the "
+                                             "axis, are not supported");
+    }
+    return t;
+}
+
 Triangle read_triangle(BlockReader& r) {
     Triangle t;
     t.v0 = r.vec3("a");
@@ -374,6 +409,10 @@ void Builder::shape(const syntax::Block& b, const syntax::File& f) {
         prim.shape = read_triangle(r);
     } else if (b.name == "polygon") {
         prim.shape = read_polygon(r);
+    } else if (b.name == "box") {
+        prim.shape = read_box(r);
+    } else if (b.name == "torus") {
+        prim.shape = read_torus(r);
     } else {
         Plane pl;
         pl.point = r.vec3("point");
@@ -468,11 +507,7 @@ Scene build_scene(const syntax::File& root, const IncludeReader& read_include,
     b.open_files.push_back(OpenFile{root.name, file_key(root.name)});
     b.file(root);
 
-    if (!b.camera_at) {
-        throw InputError(SourceLoc{root.name, 1, 1},
-                         "scene has no camera: add a 'perspective { ... }' or "
-                         "'orthographic { ... }' statement");
-    }
+    b.scene.has_camera = b.camera_at.has_value();
     if (warnings) {
         for (size_t i = 0; i < b.scene.materials.size(); ++i) {
             if (b.material_used[i]) continue;

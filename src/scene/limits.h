@@ -14,5 +14,9 @@ inline constexpr double kMaxIor = 10.0;
 inline constexpr double kMaxShininess = 1e6;
 inline constexpr double kMaxCoordinate = 1e12;  ///< |x| of any position or size
 inline constexpr int kMaxIncludeDepth = 32;
+inline constexpr int kMaxVolumeRays = 65536;   ///< volume rays per side (4.3e9 rays)
+inline constexpr int kMaxAdaptiveRays = 8192;  ///< adaptive keeps 4 bytes per ray
+inline constexpr int kMaxVolumeViews = 64;
+inline constexpr int kMaxVolumeReplicas = 64;
 
 }  // namespace strahl::limits

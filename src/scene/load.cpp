@@ -68,26 +68,33 @@ syntax::File read_include(const std::string& path, const SourceLoc& include_loc)
 }
 
 Scene build(Format format, std::string_view text, const std::string& name,
-            std::vector<std::string>* warnings) {
-    if (format == Format::nff) return read_nff(text, name, warnings);
-    return build_scene(parse_text(text, name), read_include, warnings);
+            std::vector<std::string>* warnings, bool camera_required) {
+    Scene scene = format == Format::nff
+                      ? read_nff(text, name, warnings)
+                      : build_scene(parse_text(text, name), read_include, warnings);
+    if (camera_required && !scene.has_camera)
+        throw InputError(SourceLoc{name, 1, 1},
+                         "scene has no camera: add a 'perspective { ... }' or "
+                         "'orthographic { ... }' statement");
+    return scene;
 }
 
 }  // namespace
 
-Scene load_scene(const std::string& path, std::vector<std::string>* warnings) {
+Scene load_scene(const std::string& path, std::vector<std::string>* warnings,
+                 bool camera_required) {
     Format format = check_extension(path, false);
     std::string reason;
     std::optional<std::string> text = read_file(path, reason);
     if (!text) {
         throw InputError(SourceLoc{path, 0, 0}, "cannot open scene file '" + path + "': " + reason);
     }
-    return build(format, *text, path, warnings);
+    return build(format, *text, path, warnings, camera_required);
 }
 
 Scene load_scene_from_string(std::string_view text, const std::string& name,
-                             std::vector<std::string>* warnings) {
-    return build(check_extension(name, true), text, name, warnings);
+                             std::vector<std::string>* warnings, bool camera_required) {
+    return build(check_extension(name, true), text, name, warnings, camera_required);
 }
 
 }  // namespace strahl

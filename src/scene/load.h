@@ -15,12 +15,15 @@ namespace strahl {
 /// InputError (bad input: syntax, values, missing/unreadable file — the message for a missing file
 /// is "cannot open scene file 'X': No such file or directory" with loc.file = the path and no
 /// line). Warnings (e.g. a material never used) are appended to *warnings as full
-/// "file:line:col: warning: ..." strings if warnings != nullptr.
-Scene load_scene(const std::string& path, std::vector<std::string>* warnings = nullptr);
+/// "file:line:col: warning: ..." strings if warnings != nullptr. A scene without a camera is an
+/// error unless `camera_required` is false (volume mode fits its own view).
+Scene load_scene(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                 bool camera_required = true);
 
 /// The same for text in memory; `name` is the file name used in diagnostics and for resolving
 /// includes relative to it. A name without an extension is read as a .scene file.
 Scene load_scene_from_string(std::string_view text, const std::string& name,
-                             std::vector<std::string>* warnings = nullptr);
+                             std::vector<std::string>* warnings = nullptr,
+                             bool camera_required = true);
 
 }  // namespace strahl

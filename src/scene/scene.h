@@ -84,6 +84,8 @@ struct Scene {
     std::string source;  ///< the file it came from
     ImageSettings image;
     Camera camera;
+    bool has_camera =
+        true;  ///< false: the file gave none (fine for volume mode), `camera` is a default
     Color ambient{0.0};  ///< ambient light, colour times intensity
     std::vector<Light> lights;
     std::vector<Material> materials;  ///< materials[0] is the default material

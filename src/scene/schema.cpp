@@ -78,6 +78,16 @@ const std::vector<Schema>& all_schemas() {
           {"normal_c", Expect::vec3},
           {"material", Expect::material}}},
         {"polygon", {{"vertices", Expect::points, true}, {"material", Expect::material}}},
+        {"box",
+         {{"min", Expect::vec3, true},
+          {"max", Expect::vec3, true},
+          {"material", Expect::material}}},
+        {"torus",
+         {{"center", Expect::vec3, true},
+          {"axis", Expect::vec3},
+          {"major", Expect::number, true},
+          {"minor", Expect::number, true},
+          {"material", Expect::material}}},
     };
     return schemas;
 }
@@ -85,7 +95,8 @@ const std::vector<Schema>& all_schemas() {
 constexpr std::string_view kStatements[] = {
     "image",         "perspective", "orthographic", "point_light", "directional_light",
     "ambient_light", "material",    "sphere",       "cylinder",    "cone",
-    "plane",         "triangle",    "polygon",      "include",
+    "plane",         "triangle",    "polygon",      "box",         "torus",
+    "include",
 };
 
 }  // namespace

@@ -1,0 +1,317 @@
+// `strahl volume SCENE`: measure the solids of a scene by ray casting and print the report, as
+// text or as JSON (docs/volume.md describes the method and every option).
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "app/progress.h"
+#include "core/diag.h"
+#include "io/image_formats.h"
+#include "io/image_module.h"
+#include "scene/limits.h"
+#include "scene/load.h"
+#include "volume/map_image.h"
+#include "volume/measure.h"
+
+namespace strahl {
+
+namespace {
+
+struct VolumeArgs {
+    std::string scene;
+    std::string projection = "parallel";
+    std::string weights = "exact";
+    std::string count = "winding";
+    std::string camera = "fitted";
+    std::vector<double> dir;
+    std::string convergence;
+    std::optional<double> exact;
+    std::string map;
+    VolumeRequest request;
+    bool json = false;
+    bool quiet = false;
+};
+
+const char* kCategoryNames[] = {
+    "camera to first entry", "entry to exit", "entry to exit with touches between",
+    "last exit to infinity", "touches only",  "miss"};
+
+std::vector<std::uint64_t> category_values(const SegmentCounts& c) {
+    return {c.to_first_entry,  c.inside,       c.inside_with_touches,
+            c.after_last_exit, c.touches_only, c.miss};
+}
+
+/// 1234567 → "1,234,567".
+std::string grouped(std::uint64_t n) {
+    std::string digits = std::to_string(n), out;
+    for (size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+std::string vec3(const Vec3& v) {
+    return fmt::format("({:.6f}, {:.6f}, {:.6f})", v.x, v.y, v.z);
+}
+
+void print_text(const VolumeArgs& a, const VolumeReport& r) {
+    const VolumeRequest& q = a.request;
+    fmt::print("strahl volume: {}\n", a.scene);
+    fmt::print("  solids        {} measured\n", r.solids);
+    std::string projection =
+        q.projection == VolumeProjection::parallel
+            ? "parallel"
+            : fmt::format("central, {} weights", q.weights == CentralWeights::exact
+                                                     ? "exact solid-angle"
+                                                     : "pyramid (biased)");
+    fmt::print(
+        "  method        {} projection, {} rays per side, {} view{} x {} lattice{}{}, {} "
+        "count\n",
+        projection, q.rays, r.views.size(), r.views.size() == 1 ? "" : "s", q.replicas,
+        q.replicas == 1 ? "" : "s", q.adaptive ? ", adaptive" : "",
+        q.rule == InsideRule::winding ? "winding" : "parity");
+    fmt::print("  volume        {:.9g} ± {:.2g}\n", r.volume, r.std_error);
+    fmt::print("  error         {}\n", r.error_method);
+    if (r.centroid) fmt::print("  centroid      {}\n", vec3(*r.centroid));
+    if (r.exact_sum) {
+        fmt::print("  closed form   {:.9g} ({})\n", *r.exact_sum,
+                   r.exact_sum_is_exact ? "exact: the solids do not overlap"
+                   : r.exact_parts.size() < static_cast<size_t>(r.solids)
+                       ? "of the solids that have one"
+                       : "an upper bound: the solids' boxes overlap");
+        for (const ExactPart& p : r.exact_parts)
+            fmt::print("                  {:.9g}  {}\n", p.volume, p.label);
+        if (r.exact_sum_is_exact && *r.exact_sum > 0.0)
+            fmt::print("  difference    {:+.2e} relative to the closed form\n",
+                       r.volume / *r.exact_sum - 1.0);
+    }
+    if (r.views.size() > 1) {
+        fmt::print("  views\n");
+        for (const ViewResult& v : r.views)
+            fmt::print("    {:>+8.4f} {:>+8.4f} {:>+8.4f}   {:.9g} ± {:.2g}\n", v.direction.x,
+                       v.direction.y, v.direction.z, v.volume, v.std_error);
+    }
+    double rate = r.seconds > 0.0 ? static_cast<double>(r.rays) / r.seconds / 1e6 : 0.0;
+    fmt::print("  rays          {} in {:.3f} s ({:.1f} M rays/s){}\n", grouped(r.rays), r.seconds,
+               rate, q.adaptive ? fmt::format(", {} cells refined", grouped(r.refined_cells)) : "");
+    fmt::print("  segments\n");
+    auto values = category_values(r.counts);
+    for (size_t i = 0; i < values.size(); ++i)
+        fmt::print("    {:<36}{:>14}\n", kCategoryNames[i], grouped(values[i]));
+    if (!r.convergence.empty()) {
+        fmt::print("  convergence (relative error against {})\n", r.reference_source);
+        fmt::print("    {:>6} {:>12} {:>18} {:>10} {:>10} {:>9}\n", "N", "rays", "volume", "error",
+                   "std error", "seconds");
+        for (const ConvergenceRow& c : r.convergence)
+            fmt::print("    {:>6} {:>12} {:>18.12g} {:>10.2e} {:>10.2e} {:>9.3f}\n", c.n,
+                       grouped(c.rays), c.volume, c.volume / *r.reference - 1.0,
+                       c.std_error / *r.reference, c.seconds);
+    }
+    if (r.map)
+        fmt::print("  map           wrote {} ({}x{}, thickness 0 to {:.6g})\n", a.map, r.map->width,
+                   r.map->height, r.map->max);
+    for (const std::string& n : r.notes) fmt::print("  note: {}\n", n);
+}
+
+void print_csv(const VolumeReport& r) {
+    fmt::print("n,rays,volume,relative_error,relative_std_error,seconds\n");
+    for (const ConvergenceRow& c : r.convergence)
+        fmt::print("{},{},{:.17g},{:.6e},{:.6e},{:.6f}\n", c.n, c.rays, c.volume,
+                   c.volume / *r.reference - 1.0, c.std_error / *r.reference, c.seconds);
+}
+
+void print_json(const VolumeArgs& a, const VolumeReport& r) {
+    using nlohmann::json;
+    const VolumeRequest& q = a.request;
+    auto vec = [](const Vec3& v) { return json::array({v.x, v.y, v.z}); };
+    json j;
+    j["scene"] = a.scene;
+    j["volume"] = r.volume;
+    j["std_error"] = r.std_error;
+    j["error_method"] = r.error_method;
+    j["rays"] = r.rays;
+    j["seconds"] = r.seconds;
+    j["centroid"] = r.centroid ? vec(*r.centroid) : json();
+    j["solids"] = r.solids;
+    j["projection"] = q.projection == VolumeProjection::parallel ? "parallel" : "central";
+    j["weights"] = q.weights == CentralWeights::exact ? "exact" : "pyramid";
+    j["count"] = q.rule == InsideRule::winding ? "winding" : "parity";
+    j["rays_per_side"] = q.rays;
+    j["replicas"] = q.replicas;
+    j["adaptive"] = q.adaptive;
+    j["refined_cells"] = r.refined_cells;
+    json views = json::array();
+    for (const ViewResult& v : r.views)
+        views.push_back({{"direction", vec(v.direction)},
+                         {"volume", v.volume},
+                         {"std_error", v.std_error},
+                         {"rays", v.rays}});
+    j["views"] = views;
+    json segments;
+    const char* keys[] = {"camera_to_first_entry", "entry_to_exit", "entry_to_exit_with_touches",
+                          "last_exit_to_infinity", "touches_only",  "miss"};
+    auto values = category_values(r.counts);
+    for (size_t i = 0; i < values.size(); ++i) segments[keys[i]] = values[i];
+    j["segments"] = segments;
+    json exact;
+    exact["parts"] = json::array();
+    for (const ExactPart& p : r.exact_parts)
+        exact["parts"].push_back({{"solid", p.label}, {"volume", p.volume}});
+    exact["sum"] = r.exact_sum ? json(*r.exact_sum) : json();
+    exact["sum_is_exact"] = r.exact_sum_is_exact;
+    j["closed_form"] = exact;
+    if (!r.convergence.empty()) {
+        json conv = json::array();
+        for (const ConvergenceRow& c : r.convergence)
+            conv.push_back({{"n", c.n},
+                            {"rays", c.rays},
+                            {"volume", c.volume},
+                            {"relative_error", c.volume / *r.reference - 1.0},
+                            {"std_error", c.std_error},
+                            {"seconds", c.seconds}});
+        j["convergence"] = {
+            {"reference", *r.reference}, {"reference_source", r.reference_source}, {"rows", conv}};
+    }
+    if (r.map)
+        j["map"] = {{"file", a.map},
+                    {"width", r.map->width},
+                    {"height", r.map->height},
+                    {"max_thickness", r.map->max}};
+    j["notes"] = r.notes;
+    fmt::print("{}\n", j.dump(2));
+}
+
+int run_volume(VolumeArgs& a) {
+    VolumeRequest& q = a.request;
+    q.projection =
+        a.projection == "central" ? VolumeProjection::central : VolumeProjection::parallel;
+    q.weights = a.weights == "pyramid" ? CentralWeights::pyramid : CentralWeights::exact;
+    q.rule = a.count == "parity" ? InsideRule::parity : InsideRule::winding;
+    q.scene_camera = a.camera == "scene";
+    q.exact = a.exact;
+    q.convergence = !a.convergence.empty();
+    if (!a.dir.empty()) {
+        Vec3 d{a.dir[0], a.dir[1], a.dir[2]};
+        if (!(glm::length(d) > 0.0) || !std::isfinite(glm::length(d)))
+            throw InputError(
+                fmt::format("--dir {} {} {} is not a direction: it must be a "
+                            "non-zero vector",
+                            a.dir[0], a.dir[1], a.dir[2]));
+        if (q.scene_camera)
+            throw InputError("--dir and --camera scene both set the view: give one of them");
+        q.direction = d;
+    }
+    if (a.weights == "pyramid" && q.projection != VolumeProjection::central && !q.scene_camera)
+        throw InputError(
+            "--weights pyramid applies to central projection: add "
+            "--projection central");
+    if (q.adaptive && q.rays > limits::kMaxAdaptiveRays)
+        throw InputError(
+            fmt::format("--adaptive keeps a signature for every ray: at most "
+                        "--rays {} with it",
+                        limits::kMaxAdaptiveRays));
+
+    if (!a.map.empty())
+        check_output_path(a.map);
+    else
+        q.map_size = 0;
+
+    std::vector<std::string> warnings;
+    Scene scene = load_scene(a.scene, &warnings, q.scene_camera);
+    if (!a.map.empty()) start_loading_image_module();
+    for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
+
+    ProgressBar bar("measuring", !a.quiet && !a.json && ProgressBar::stderr_is_terminal());
+    q.on_progress = [&](double f) { bar.update(f); };
+    VolumeReport report = measure_volume(scene, q);
+    bar.finish();
+    if (report.map) write_image_via_module(a.map, map_image(*report.map));
+
+    if (a.json)
+        print_json(a, report);
+    else if (a.convergence == "csv")
+        print_csv(report);
+    else if (!a.quiet)
+        print_text(a, report);
+    return 0;
+}
+
+}  // namespace
+
+std::function<int()> add_volume_command(CLI::App& app) {
+    auto a = std::make_shared<VolumeArgs>();
+    VolumeRequest& q = a->request;
+    CLI::App* cmd = app.add_subcommand(
+        "volume", "Measure the volume of a scene's solids by casting rays through them");
+    cmd->add_option("scene", a->scene, "Scene file (.scene or .nff)")->required();
+    cmd->add_option("--projection", a->projection,
+                    "parallel: a window of parallel rays, each standing for an area (default); "
+                    "central: rays from a camera, each standing for a pyramid")
+        ->check(CLI::IsMember({"parallel", "central"}));
+    cmd->add_option("--weights", a->weights,
+                    "Central projection: exact (each pixel's solid angle, default) or pyramid "
+                    "(the coursework's one pyramid for every ray: biased)")
+        ->check(CLI::IsMember({"exact", "pyramid"}));
+    cmd->add_option("--count", a->count,
+                    "What is inside: winding (entries minus exits > 0, overlaps count once; "
+                    "default) or parity (even-odd)")
+        ->check(CLI::IsMember({"winding", "parity"}));
+    cmd->add_option("--rays", q.rays, "Rays along the longer side of the window (default 1024)")
+        ->check(CLI::Range(2, limits::kMaxVolumeRays));
+    cmd->add_flag("--adaptive", q.adaptive,
+                  "Cast more rays where neighbouring rays crossed different surfaces");
+    cmd->add_option("--split", q.split,
+                    "Adaptive: each refined cell gets split x split rays (default 4)")
+        ->check(CLI::Range(2, 16));
+    cmd->add_option("--dir", a->dir, "View direction of a fitted view (default: oblique)")
+        ->expected(3)
+        ->type_name("X Y Z");
+    cmd->add_option("--camera", a->camera,
+                    "fitted: a view fitted around the solids (default); scene: the scene's "
+                    "camera (its projection, position and field of view)")
+        ->check(CLI::IsMember({"fitted", "scene"}));
+    cmd->add_option("--views", q.views,
+                    "Estimate from K fixed directions and report each, their mean and standard "
+                    "error (default 1)")
+        ->check(CLI::Range(1, limits::kMaxVolumeViews));
+    cmd->add_option("--replicas", q.replicas,
+                    "Shifted lattices per view, for mean and standard error (default 4)")
+        ->check(CLI::Range(1, limits::kMaxVolumeReplicas));
+    cmd->add_option(
+           "--margin", q.margin,
+           "Fitted views: the window's size over that of the solids' projected bounding box "
+           "(default 1.05)")
+        ->check(CLI::Range(1.0, 100.0));
+    cmd->add_option("--distance", q.distance,
+                    "Fitted central views: camera distance in bounding radii (default 3)")
+        ->check(CLI::Range(1.01, 1000.0));
+    cmd->add_option("--convergence", a->convergence,
+                    "Also estimate at N = 16, 32, ... up to --rays and print the table, as text "
+                    "or csv")
+        ->expected(0, 1)
+        ->default_str("text")
+        ->check(CLI::IsMember({"text", "csv"}));
+    cmd->add_option("--exact", a->exact,
+                    "The true volume, for the convergence table's errors (default: the closed "
+                    "forms, where they are exact)");
+    cmd->add_option("--map", a->map,
+                    "Write the thickness map (inside length per ray, colour-mapped, with a scale "
+                    "bar) of the first view to this image; the extension picks the format");
+    q.map_size = 512;
+    cmd->add_option("--map-size", q.map_size,
+                    "Pixels along the thickness map's longer side (default 512)")
+        ->check(CLI::Range(16, limits::kMaxImageSide));
+    cmd->add_option("--threads", q.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, limits::kMaxThreads));
+    cmd->add_flag("--json", a->json, "Print the report as JSON on stdout");
+    cmd->add_flag("-q,--quiet", a->quiet, "No progress bar, no report (errors only)");
+    return [a] { return run_volume(*a); };
+}
+
+}  // namespace strahl

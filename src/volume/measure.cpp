@@ -1,0 +1,259 @@
+// Choosing the solids, running the estimates, and the statistics over views and replicas.
+#include "volume/measure.h"
+
+#include <fmt/core.h>
+
+#include <cmath>
+
+#include "accel/bvh.h"
+#include "core/diag.h"
+#include "volume/exact_volume.h"
+
+namespace strahl {
+
+namespace {
+
+std::string label(const Primitive& p) {
+    if (!p.name.empty()) return fmt::format("'{}'", p.name);
+    return fmt::format("{} at {}", shape_name(p.shape), to_string(p.loc));
+}
+
+/// The measured part of the scene: its bounded solids and its bare surfaces (which may close
+/// around a volume, like a mesh); planes and open surfaces are left out with a note.
+struct Selection {
+    Scene scene;
+    std::vector<bool> surface;
+    std::vector<std::string> notes;
+};
+
+Selection select_solids(const Scene& scene) {
+    Selection sel;
+    sel.scene.source = scene.source;
+    for (const Primitive& p : scene.primitives) {
+        bool is_surface =
+            std::holds_alternative<Triangle>(p.shape) || std::holds_alternative<Polygon>(p.shape);
+        if (std::holds_alternative<Plane>(p.shape)) {
+            sel.notes.push_back(
+                fmt::format("left out the plane {}: a half-space has no finite volume", label(p)));
+            continue;
+        }
+        if (!bounds(p.shape).finite())
+            throw InputError(p.loc, fmt::format("the {} {} is unbounded, so its volume is "
+                                                "infinite (give it two ends, or leave it out)",
+                                                shape_name(p.shape), label(p)));
+        if (!is_surface && !is_solid(p.shape)) {
+            sel.notes.push_back(
+                fmt::format("left out the open {} {}: an open surface encloses no volume",
+                            shape_name(p.shape), label(p)));
+            continue;
+        }
+        sel.scene.primitives.push_back(p);
+        sel.surface.push_back(is_surface);
+    }
+    if (sel.scene.primitives.empty())
+        throw InputError(SourceLoc{scene.source, 0, 0},
+                         "there is nothing to measure: the scene has no bounded solid");
+    return sel;
+}
+
+bool boxes_disjoint(const Scene& s) {
+    // Pairwise; for big scenes the question is moot (meshes have no closed form anyway).
+    if (s.primitives.size() > 2000) return false;
+    for (size_t i = 0; i < s.primitives.size(); ++i)
+        for (size_t j = i + 1; j < s.primitives.size(); ++j)
+            if (bounds(s.primitives[i].shape).overlaps(bounds(s.primitives[j].shape))) return false;
+    return true;
+}
+
+double mean(const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    return sum / static_cast<double>(v.size());
+}
+
+/// The standard error of the mean of independent estimates.
+double standard_error(const std::vector<double>& v) {
+    if (v.size() < 2) return 0.0;
+    double m = mean(v), ss = 0.0;
+    for (double x : v) ss += (x - m) * (x - m);
+    return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
+}
+
+/// Every view × replica estimate at one lattice size.
+struct Level {
+    std::vector<double> volumes;
+    Vec3 moment{0.0};
+    std::vector<ViewResult> views;
+    std::uint64_t rays = 0, border_rays = 0, refined = 0;
+    SegmentCounts counts;
+    double seconds = 0.0;
+};
+
+class Runner {
+public:
+    Runner(const MeasuredSolids& solids, const VolumeRequest& req, std::vector<VolumeView> views,
+           std::vector<Vec3> directions, int units)
+        : solids_(solids),
+          req_(req),
+          views_(std::move(views)),
+          dirs_(std::move(directions)),
+          units_(units) {}
+
+    Level run(int n, int replicas) {
+        Level level;
+        for (size_t v = 0; v < views_.size(); ++v) {
+            std::vector<double> own;
+            ViewResult vr;
+            vr.direction = dirs_[v];
+            for (int r = 0; r < replicas; ++r) {
+                EstimateOptions o;
+                o.rays = n;
+                o.rule = req_.rule;
+                o.weights = req_.weights;
+                o.adaptive = req_.adaptive;
+                o.split = req_.split;
+                o.threads = req_.threads;
+                replica_placement(r, o.angle, o.offset);
+                int unit = done_++;
+                if (req_.on_progress)
+                    o.on_progress = [this, unit](double f) {
+                        req_.on_progress((unit + f) / units_);
+                    };
+                Estimate e = estimate_volume(solids_, views_[v], o);
+                own.push_back(e.volume);
+                level.volumes.push_back(e.volume);
+                level.moment += e.moment;
+                level.rays += e.rays;
+                level.refined += e.refined_cells;
+                level.counts += e.counts;
+                level.seconds += e.seconds;
+                vr.rays += e.rays;
+            }
+            vr.volume = mean(own);
+            vr.std_error = standard_error(own);
+            level.views.push_back(vr);
+        }
+        return level;
+    }
+
+private:
+    const MeasuredSolids& solids_;
+    const VolumeRequest& req_;
+    std::vector<VolumeView> views_;
+    std::vector<Vec3> dirs_;
+    int units_;
+    int done_ = 0;
+};
+
+}  // namespace
+
+VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
+    VolumeReport report;
+    Selection sel = select_solids(scene);
+    report.notes = sel.notes;
+    report.solids = static_cast<int>(sel.scene.primitives.size());
+    Bvh bvh = build_bvh(sel.scene.primitives);
+    MeasuredSolids solids{sel.scene, bvh, sel.surface};
+
+    // Closed forms, where every measured solid has one.
+    bool all_closed = true;
+    double sum = 0.0;
+    for (const Primitive& p : sel.scene.primitives) {
+        if (auto v = exact_volume(p.shape)) {
+            report.exact_parts.push_back({label(p), *v});
+            sum += *v;
+        } else {
+            all_closed = false;
+        }
+    }
+    if (!report.exact_parts.empty()) report.exact_sum = sum;
+    report.exact_sum_is_exact = all_closed && boxes_disjoint(sel.scene);
+
+    // The views.
+    std::vector<VolumeView> views;
+    std::vector<Vec3> dirs;
+    if (req.scene_camera) {
+        if (req.views > 1)
+            throw InputError("--views needs fitted views: it cannot be used with --camera scene");
+        // The scene's camera decides the projection.
+        VolumeView v = scene_camera_view(scene.camera, scene.image.width, scene.image.height);
+        views.push_back(v);
+        dirs.push_back(v.forward);
+    } else {
+        dirs = req.views > 1 ? fixed_view_directions(req.views)
+                             : std::vector<Vec3>{glm::normalize(req.direction)};
+        for (const Vec3& d : dirs)
+            views.push_back(
+                req.projection == VolumeProjection::parallel
+                    ? fit_parallel_view(sel.scene.primitives, d, req.margin)
+                    : fit_central_view(sel.scene.primitives, d, req.distance, req.margin));
+    }
+
+    // The lattice sizes: the convergence table's powers of two, then the requested size.
+    std::vector<int> sizes;
+    if (req.convergence)
+        for (int n = 16; n < req.rays; n *= 2) sizes.push_back(n);
+    sizes.push_back(req.rays);
+    const int per_level = static_cast<int>(views.size()) * req.replicas;
+    const bool one_estimate = per_level == 1;
+    // One estimate gives no spread: a lattice of half the rays per side stands in for it.
+    const bool halving = one_estimate && !req.convergence;
+    int units = per_level * static_cast<int>(sizes.size()) + (halving ? 1 : 0);
+    Runner runner(solids, req, views, dirs, units);
+
+    std::vector<Level> levels;
+    Level half;
+    if (halving) half = runner.run(std::max(2, req.rays / 2), 1);
+    for (int n : sizes) levels.push_back(runner.run(n, req.replicas));
+    const Level& top = levels.back();
+
+    report.volume = mean(top.volumes);
+    report.views = top.views;
+    report.rays = top.rays;
+    report.refined_cells = top.refined;
+    report.counts = top.counts;
+    for (const Level& l : levels) report.seconds += l.seconds;
+    report.seconds += half.seconds;
+    if (report.volume > 0.0)
+        report.centroid = top.moment / (static_cast<double>(top.volumes.size()) * report.volume);
+
+    if (!one_estimate) {
+        report.std_error = standard_error(top.volumes);
+        report.error_method =
+            views.size() > 1
+                ? fmt::format(
+                      "standard error of the mean of {} estimates ({} views x {} "
+                      "shifted lattices)",
+                      per_level, views.size(), req.replicas)
+                : fmt::format("standard error of the mean of {} shifted lattices", req.replicas);
+    } else {
+        const Level& coarse =
+            req.convergence && levels.size() > 1 ? levels[levels.size() - 2] : half;
+        report.std_error = std::abs(report.volume - mean(coarse.volumes)) / 3.0;
+        report.error_method = fmt::format(
+            "a third of the difference to a lattice of {} rays per side (the error falls like "
+            "N^-2)",
+            req.convergence && levels.size() > 1 ? sizes[sizes.size() - 2]
+                                                 : std::max(2, req.rays / 2));
+    }
+
+    if (req.exact) {
+        report.reference = req.exact;
+        report.reference_source = "given with --exact";
+    } else if (report.exact_sum && report.exact_sum_is_exact) {
+        report.reference = report.exact_sum;
+        report.reference_source = "the closed-form volumes";
+    } else {
+        report.reference = report.volume;
+        report.reference_source = fmt::format("the estimate at N = {}", req.rays);
+    }
+    if (req.map_size > 0)
+        report.map = thickness_map(solids, views[0], req.map_size, req.rule, req.threads);
+    if (req.convergence)
+        for (size_t i = 0; i < levels.size(); ++i)
+            report.convergence.push_back({sizes[i], levels[i].rays, mean(levels[i].volumes),
+                                          standard_error(levels[i].volumes), levels[i].seconds});
+    return report;
+}
+
+}  // namespace strahl

@@ -1,0 +1,87 @@
+// The whole volume measurement behind `strahl volume`: pick the solids out of a scene, run the
+// estimate over every view and lattice replica asked for, and gather what the report shows:
+// the volume with an error estimate (and how it was obtained), the centroid, the segment
+// categories, the closed-form volumes, and optionally a convergence table.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+#include "volume/estimate.h"
+#include "volume/thickness_map.h"
+#include "volume/view.h"
+
+namespace strahl {
+
+struct VolumeRequest {
+    VolumeProjection projection = VolumeProjection::parallel;
+    CentralWeights weights = CentralWeights::exact;
+    InsideRule rule = InsideRule::winding;
+    bool scene_camera = false;  ///< the scene's camera instead of a fitted view
+    Vec3 direction = default_view_direction();
+    int views = 1;     ///< K directions (fixed_view_directions) if > 1
+    int replicas = 4;  ///< R shifted lattices per view
+    int rays = 1024;   ///< N rays along the longer side of the window
+    bool adaptive = false;
+    int split = 4;
+    double margin = 1.05;         ///< fitted window over the solids' projected box
+    double distance = 3.0;        ///< central: eye distance in bounding radii
+    bool convergence = false;     ///< also estimate at N = 16, 32, ... up to `rays`
+    std::optional<double> exact;  ///< the true volume, if the user knows it
+    int map_size = 0;             ///< > 0: a thickness map this wide of the first view
+    int threads = 0;
+    std::function<void(double)> on_progress;
+};
+
+/// One view's result: the mean over its replicas.
+struct ViewResult {
+    Vec3 direction{0.0};
+    double volume = 0.0;
+    double std_error = 0.0;  ///< over the replicas (0 for one replica)
+    std::uint64_t rays = 0;
+};
+
+/// A primitive with a closed-form volume.
+struct ExactPart {
+    std::string label;  ///< name, or kind and position
+    double volume = 0.0;
+};
+
+struct ConvergenceRow {
+    int n = 0;
+    std::uint64_t rays = 0;
+    double volume = 0.0;
+    double std_error = 0.0;
+    double seconds = 0.0;
+};
+
+struct VolumeReport {
+    double volume = 0.0;
+    double std_error = 0.0;
+    std::string error_method;  ///< how std_error was obtained, in words
+    std::optional<Vec3> centroid;
+    std::uint64_t rays = 0;
+    std::uint64_t border_rays = 0;
+    std::uint64_t refined_cells = 0;
+    double seconds = 0.0;
+    SegmentCounts counts;  ///< over every ray of every view and replica
+    std::vector<ViewResult> views;
+    int solids = 0;
+    std::vector<ExactPart> exact_parts;
+    /// The closed-form total: exact when the solids do not overlap, an upper bound otherwise.
+    std::optional<double> exact_sum;
+    bool exact_sum_is_exact = false;  ///< the solids' bounding boxes are disjoint
+    std::vector<std::string> notes;   ///< what was left out, and why
+    /// The value the convergence table compares with, and where it came from.
+    std::optional<double> reference;
+    std::string reference_source;
+    std::vector<ConvergenceRow> convergence;
+    std::optional<ThicknessMap> map;
+};
+
+/// Throws InputError for scenes with nothing to measure, unbounded solids and the guard rails.
+VolumeReport measure_volume(const Scene& scene, const VolumeRequest& request);
+
+}  // namespace strahl

@@ -1,0 +1,153 @@
+// Fitting volume views around the solids, and the fixed direction set.
+#include "volume/view.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+#include <utility>
+
+#include "render/camera.h"
+
+namespace strahl {
+
+namespace {
+
+/// A right-handed frame around `forward`, `up` as close to +y as the direction allows.
+void frame(const Vec3& forward, Vec3& right, Vec3& up) {
+    Vec3 hint = std::abs(forward.y) < 0.9 ? Vec3{0.0, 1.0, 0.0} : Vec3{0.0, 0.0, 1.0};
+    right = glm::normalize(glm::cross(forward, hint));
+    up = glm::cross(right, forward);
+}
+
+}  // namespace
+
+Vec3 default_view_direction() {
+    double around = 40.0 * kPi / 180.0, down = 40.0 * kPi / 180.0;
+    return glm::normalize(Vec3{std::cos(down) * std::sin(around), -std::sin(down),
+                               std::cos(down) * std::cos(around)});
+}
+
+namespace {
+
+std::array<Vec3, 8> corners(const Bounds& b) {
+    std::array<Vec3, 8> c;
+    for (int k = 0; k < 8; ++k)
+        c[static_cast<size_t>(k)] = {k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y,
+                                     k & 4 ? b.hi.z : b.lo.z};
+    return c;
+}
+
+/// Half the box's diagonal, never zero (a box around a point still gets a window).
+double half_diagonal(const Bounds& b) {
+    double r = 0.5 * glm::length(b.hi - b.lo);
+    return r > 0.0 ? r : 1.0;
+}
+
+}  // namespace
+
+/// A sphere around the shape where one is tighter than its box in some directions.
+std::optional<std::pair<Vec3, double>> bounding_ball(const Shape& shape) {
+    if (const auto* s = std::get_if<Sphere>(&shape)) return std::pair{s->center, s->radius};
+    if (const auto* c = std::get_if<Cylinder>(&shape); c && c->kind != CylinderKind::infinite)
+        return std::pair{0.5 * (c->base + c->top), std::hypot(0.5 * c->height, c->radius)};
+    if (const auto* t = std::get_if<Torus>(&shape))
+        return std::pair{t->center, t->major + t->minor};
+    return std::nullopt;
+}
+
+Bounds solids_bounds(const std::vector<Primitive>& solids) {
+    Bounds box;
+    for (const Primitive& p : solids) box.expand(bounds(p.shape));
+    return box;
+}
+
+VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& dir, double margin) {
+    VolumeView v;
+    v.projection = VolumeProjection::parallel;
+    v.forward = glm::normalize(dir);
+    frame(v.forward, v.right, v.up);
+    // The window's extent along right and up: per solid the projection of its box, cut down
+    // by that of its bounding sphere (both bound it), then the union over the solids.
+    Vec2 lo{kInfinity}, hi{-kInfinity};
+    for (const Primitive& p : solids) {
+        Vec2 plo{kInfinity}, phi{-kInfinity};
+        for (const Vec3& c : corners(bounds(p.shape))) {
+            Vec2 q{glm::dot(c, v.right), glm::dot(c, v.up)};
+            plo = glm::min(plo, q);
+            phi = glm::max(phi, q);
+        }
+        if (auto ball = bounding_ball(p.shape)) {
+            Vec2 q{glm::dot(ball->first, v.right), glm::dot(ball->first, v.up)};
+            plo = glm::max(plo, q - ball->second);
+            phi = glm::min(phi, q + ball->second);
+        }
+        lo = glm::min(lo, plo);
+        hi = glm::max(hi, phi);
+    }
+    Bounds box = solids_bounds(solids);
+    double r = half_diagonal(box);
+    Vec2 mid = 0.5 * (lo + hi);
+    Vec3 along = glm::dot(box.center(), v.forward) * v.forward;
+    v.origin = mid.x * v.right + mid.y * v.up + along - 2.0 * r * v.forward;
+    // A flat solid (a disc seen edge-on) still needs a window of some height.
+    double floor = 1e-3 * r;
+    v.half_width = margin * std::max(0.5 * (hi.x - lo.x), floor);
+    v.half_height = margin * std::max(0.5 * (hi.y - lo.y), floor);
+    return v;
+}
+
+VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& dir, double distance,
+                            double margin) {
+    Bounds box = solids_bounds(solids);
+    VolumeView v;
+    v.projection = VolumeProjection::central;
+    v.forward = glm::normalize(dir);
+    frame(v.forward, v.right, v.up);
+    double r = half_diagonal(box);
+    v.origin = box.center() - distance * r * v.forward;
+    // Every corner lies in front of the eye (distance > 1): project each onto the image plane.
+    double hw = 0.0, hh = 0.0;
+    for (const Vec3& p : corners(box)) {
+        Vec3 q = p - v.origin;
+        double depth = glm::dot(q, v.forward);
+        hw = std::max(hw, std::abs(glm::dot(q, v.right)) / depth);
+        hh = std::max(hh, std::abs(glm::dot(q, v.up)) / depth);
+    }
+    double floor = 1e-3 / distance;
+    v.half_width = margin * std::max(hw, floor);
+    v.half_height = margin * std::max(hh, floor);
+    return v;
+}
+
+VolumeView scene_camera_view(const Camera& camera, int width, int height) {
+    CameraRig rig = make_camera_rig(camera, width, height);
+    VolumeView v;
+    v.projection = rig.projection == Projection::perspective ? VolumeProjection::central
+                                                             : VolumeProjection::parallel;
+    v.origin = rig.eye;
+    v.forward = rig.forward;
+    v.right = rig.right;
+    v.up = rig.up;
+    v.half_width = rig.half_width;
+    v.half_height = rig.half_height;
+    return v;
+}
+
+std::vector<Vec3> fixed_view_directions(int k) {
+    std::vector<Vec3> dirs;
+    if (k <= 0) return dirs;
+    dirs.push_back(default_view_direction());
+    // The rest: a Fibonacci spiral over the hemisphere z > 0, turned so it does not repeat the
+    // first direction.
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    for (int i = 1; i < k; ++i) {
+        double z = 1.0 - (static_cast<double>(i) - 0.5) / static_cast<double>(k - 1);
+        double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+        double phi = golden * static_cast<double>(i) + 0.3;
+        dirs.push_back(glm::normalize(Vec3{rho * std::cos(phi), z, rho * std::sin(phi)}));
+    }
+    return dirs;
+}
+
+}  // namespace strahl

@@ -1,0 +1,108 @@
+// `strahl volume` as a user meets it: the report, the JSON keys, the CSV convergence table, the
+// thickness map, and the guard rails' exit code 2 with a hint and no map written.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "cli_sandbox.h"
+
+using namespace cli_sandbox;
+
+namespace {
+
+const char* kSolids = R"(# Two solids, no camera needed for a fitted view.
+material "m" { color 1 1 1 }
+sphere "ball" { center 0 0 0  radius 1  material "m" }
+cylinder "post" { base 3 0 0  top 3 2 0  radius 0.5  material "m" }
+)";
+
+const double kPi = 3.14159265358979323846;
+const double kExact = 4.0 / 3.0 * kPi + kPi * 0.25 * 2.0;
+
+}  // namespace
+
+TEST_CASE("volume: the text report", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result r = box.run(strahl("volume solids.scene --rays 512"));
+    REQUIRE(r.code == 0);
+    CHECK(r.err.empty());
+    for (const char* line :
+         {"solids        2 measured", "volume", "error         standard error", "centroid",
+          "closed form", "'ball'", "'post'", "entry to exit", "miss"})
+        CHECK_THAT(r.out, Catch::Contains(line));
+}
+
+TEST_CASE("volume: --json has the volume, its error, the rays and the time", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result r = box.run(strahl("volume solids.scene --rays 512 --json"));
+    REQUIRE(r.code == 0);
+    auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"volume", "std_error", "rays", "seconds", "centroid", "segments",
+                            "closed_form", "error_method"})
+        CHECK(j.contains(key));
+    double v = j["volume"].get<double>();
+    CHECK(std::abs(v / kExact - 1.0) < 1e-4);
+    CHECK(j["std_error"].get<double>() > 0.0);
+    CHECK(j["rays"].get<long long>() > 4 * 500 * 500 / 2);
+    CHECK(j["closed_form"]["sum_is_exact"].get<bool>());
+    CHECK(j["segments"]["entry_to_exit"].get<long long>() > 0);
+}
+
+TEST_CASE("volume: --convergence csv prints the table", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result r = box.run(strahl("volume solids.scene --rays 128 --replicas 2 --convergence csv"));
+    REQUIRE(r.code == 0);
+    CHECK(r.out.rfind("n,rays,volume,relative_error,relative_std_error,seconds\n", 0) == 0);
+    CHECK_THAT(r.out, Catch::Contains("\n16,"));
+    CHECK_THAT(r.out, Catch::Contains("\n128,"));
+}
+
+TEST_CASE("volume: --map writes the thickness image", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result r = box.run(strahl("volume solids.scene --rays 64 --map thick.png --map-size 64"));
+    REQUIRE(r.code == 0);
+    CHECK(box.exists("thick.png"));
+    CHECK_THAT(r.out, Catch::Contains("wrote thick.png"));
+}
+
+TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]") {
+    Sandbox box;
+    SECTION("a solid not wholly in the scene camera's view") {
+        box.write("narrow.scene",
+                  std::string(kSolids) + "perspective { eye 0 0 -3  look_at 0 0 0  fov 10 }\n");
+        Result r = box.run(strahl("volume narrow.scene --camera scene --rays 32 --map m.png"));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("error: 'ball' is not wholly inside the view"));
+        CHECK_THAT(r.err, Catch::Contains("--margin"));
+        CHECK_FALSE(box.exists("m.png"));
+    }
+    SECTION("the camera inside a solid") {
+        box.write("inside.scene",
+                  std::string(kSolids) + "perspective { eye 0 0 0  look_at 0 0 1  fov 60 }\n");
+        Result r = box.run(strahl("volume inside.scene --camera scene --rays 32"));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("error: the camera is inside 'ball'"));
+    }
+    SECTION("an unbounded solid, positioned") {
+        box.write("pipe.scene", "cylinder { base 0 0 0  top 0 1 0  radius 1  infinite }\n");
+        Result r = box.run(strahl("volume pipe.scene --rays 32"));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::StartsWith("pipe.scene:1:1: error: the cylinder"));
+        CHECK_THAT(r.err, Catch::Contains("unbounded"));
+    }
+    SECTION("flags out of range, and the pyramid weights without central projection") {
+        box.write("solids.scene", kSolids);
+        CHECK(box.run(strahl("volume solids.scene --rays 1")).code == 2);
+        CHECK(box.run(strahl("volume solids.scene --projection sideways")).code == 2);
+        Result r = box.run(strahl("volume solids.scene --weights pyramid"));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains("--projection central"));
+        Result d = box.run(strahl("volume solids.scene --dir 0 0 0"));
+        CHECK(d.code == 2);
+        CHECK_THAT(d.err, Catch::Contains("non-zero"));
+    }
+}
