@@ -7,6 +7,7 @@ add_library(strahl_core STATIC
     core/quartic.cpp
     core/parallel.cpp
     geometry/box.cpp
+    explain/ray_path.cpp
     geometry/cone.cpp
     geometry/cylinder.cpp
     geometry/plane.cpp
@@ -64,6 +65,7 @@ set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX l
 add_executable(strahl
     app/main.cpp
     app/progress.cpp
+    app/ray_command.cpp
     app/render_command.cpp
     app/volume_command.cpp
     io/image_module.cpp

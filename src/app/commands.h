@@ -12,4 +12,7 @@ std::function<int()> add_render_command(CLI::App& app);
 /// `strahl volume`.
 std::function<int()> add_volume_command(CLI::App& app);
 
+/// `strahl ray`.
+std::function<int()> add_ray_command(CLI::App& app);
+
 }  // namespace strahl

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("render"), render);
     auto volume = add_volume_command(app);
     commands.emplace_back(app.get_subcommand("volume"), volume);
+    auto ray = add_ray_command(app);
+    commands.emplace_back(app.get_subcommand("ray"), ray);
 
     try {
         app.parse(argc, argv);

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -37,13 +38,15 @@ struct VolumeArgs {
     bool quiet = false;
 };
 
-const char* kCategoryNames[] = {
-    "camera to first entry", "entry to exit", "entry to exit with touches between",
-    "last exit to infinity", "touches only",  "miss"};
+SegmentCategory category(int i) {
+    return static_cast<SegmentCategory>(i);
+}
 
-std::vector<std::uint64_t> category_values(const SegmentCounts& c) {
-    return {c.to_first_entry,  c.inside,       c.inside_with_touches,
-            c.after_last_exit, c.touches_only, c.miss};
+/// "entry to exit with touches between" → "entry_to_exit_with_touches_between".
+std::string json_key(SegmentCategory c) {
+    std::string key = to_string(c);
+    std::replace(key.begin(), key.end(), ' ', '_');
+    return key;
 }
 
 /// 1234567 → "1,234,567".
@@ -101,9 +104,8 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
     fmt::print("  rays          {} in {:.3f} s ({:.1f} M rays/s){}\n", grouped(r.rays), r.seconds,
                rate, q.adaptive ? fmt::format(", {} cells refined", grouped(r.refined_cells)) : "");
     fmt::print("  segments\n");
-    auto values = category_values(r.counts);
-    for (size_t i = 0; i < values.size(); ++i)
-        fmt::print("    {:<36}{:>14}\n", kCategoryNames[i], grouped(values[i]));
+    for (int i = 0; i < kSegmentCategories; ++i)
+        fmt::print("    {:<36}{:>14}\n", to_string(category(i)), grouped(r.counts[category(i)]));
     if (!r.convergence.empty()) {
         fmt::print("  convergence (relative error against {})\n", r.reference_source);
         fmt::print("    {:>6} {:>12} {:>18} {:>10} {:>10} {:>9}\n", "N", "rays", "volume", "error",
@@ -154,10 +156,8 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
                          {"rays", v.rays}});
     j["views"] = views;
     json segments;
-    const char* keys[] = {"camera_to_first_entry", "entry_to_exit", "entry_to_exit_with_touches",
-                          "last_exit_to_infinity", "touches_only",  "miss"};
-    auto values = category_values(r.counts);
-    for (size_t i = 0; i < values.size(); ++i) segments[keys[i]] = values[i];
+    for (int i = 0; i < kSegmentCategories; ++i)
+        segments[json_key(category(i))] = r.counts[category(i)];
     j["segments"] = segments;
     json exact;
     exact["parts"] = json::array();

@@ -17,6 +17,30 @@ SegmentCounts& SegmentCounts::operator+=(const SegmentCounts& o) {
     return *this;
 }
 
+const char* to_string(SegmentCategory c) {
+    switch (c) {
+        case SegmentCategory::to_first_entry: return "camera to first entry";
+        case SegmentCategory::inside: return "entry to exit";
+        case SegmentCategory::inside_with_touches: return "entry to exit with touches between";
+        case SegmentCategory::after_last_exit: return "last exit to infinity";
+        case SegmentCategory::touches_only: return "touches only";
+        case SegmentCategory::miss: return "miss";
+    }
+    return "?";
+}
+
+std::uint64_t SegmentCounts::operator[](SegmentCategory c) const {
+    switch (c) {
+        case SegmentCategory::to_first_entry: return to_first_entry;
+        case SegmentCategory::inside: return inside;
+        case SegmentCategory::inside_with_touches: return inside_with_touches;
+        case SegmentCategory::after_last_exit: return after_last_exit;
+        case SegmentCategory::touches_only: return touches_only;
+        case SegmentCategory::miss: return miss;
+    }
+    return 0;
+}
+
 void inside_segments(const CrossingList& sorted, InsideRule rule,
                      const std::vector<bool>& surface_prim, LineSegments& out) {
     out.inside.clear();

@@ -21,6 +21,20 @@ struct Segment {
     int touches = 0;  ///< tangent touches strictly between t_in and t_out
 };
 
+/// The coursework's categories of the pieces of a ray, in the order they are reported.
+enum class SegmentCategory {
+    to_first_entry,       ///< the ray's origin to its first entry
+    inside,               ///< entry to exit
+    inside_with_touches,  ///< entry to exit, with a tangent touch between
+    after_last_exit,      ///< the last exit to infinity
+    touches_only,         ///< a ray that only grazes surfaces
+    miss,                 ///< a ray that crosses nothing
+};
+inline constexpr int kSegmentCategories = 6;
+
+/// "camera to first entry", "entry to exit", ...: the coursework's names.
+const char* to_string(SegmentCategory c);
+
 /// The coursework's categories, counted over rays: the piece from the ray's origin to the first
 /// entry, each inside segment (plain, or with touches between its ends), the piece after the
 /// last exit, and the rays that only touch or miss.
@@ -33,6 +47,7 @@ struct SegmentCounts {
     std::uint64_t miss = 0;
 
     SegmentCounts& operator+=(const SegmentCounts& o);
+    std::uint64_t operator[](SegmentCategory c) const;
 };
 
 /// What one line did.
