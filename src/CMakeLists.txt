@@ -9,13 +9,25 @@ add_library(strahl_core STATIC
     geometry/box.cpp
     explain/ray_path.cpp
     geometry/cone.cpp
+    geometry/csg.cpp
     geometry/cylinder.cpp
     geometry/plane.cpp
     geometry/polygon.cpp
     geometry/shape.cpp
     geometry/sphere.cpp
     geometry/torus.cpp
+    geometry/transformed.cpp
     geometry/triangle.cpp
+    mesh/generate.cpp
+    mesh/mesh_analysis.cpp
+    mesh/obj_reader.cpp
+    mesh/off_reader.cpp
+    mesh/ply_reader.cpp
+    mesh/read_mesh.cpp
+    mesh/stl_reader.cpp
+    mesh/text_scanner.cpp
+    mesh/weld.cpp
+    mesh/write_mesh.cpp
     scene/block_reader.cpp
     scene/builder.cpp
     scene/lexer.cpp
@@ -24,6 +36,7 @@ add_library(strahl_core STATIC
     scene/parser.cpp
     scene/scene.cpp
     scene/schema.cpp
+    scene/shape_reader.cpp
     scene/suggest.cpp
     render/camera.cpp
     render/intersect.cpp
@@ -41,7 +54,8 @@ add_library(strahl_core STATIC
     volume/view.cpp
 )
 target_include_directories(strahl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads PRIVATE fmt::fmt strahl_options)
+target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads
+    PRIVATE fmt::fmt tinyobjloader::tinyobjloader_double strahl_options)
 target_compile_features(strahl_core PUBLIC cxx_std_20)
 
 # The output formats and the sRGB curve need no image library.
@@ -67,8 +81,16 @@ add_executable(strahl
     app/progress.cpp
     app/ray_command.cpp
     app/render_command.cpp
+    app/view_command.cpp
     app/volume_command.cpp
     io/image_module.cpp
+    preview/camera_controls.cpp
+    preview/camera_statement.cpp
+    preview/passes.cpp
+    preview/progressive.cpp
+    preview/thickness_view.cpp
+    preview/viewer.cpp
+    preview/window_module.cpp
 )
 target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} strahl_options)
@@ -80,3 +102,14 @@ target_link_options(strahl PRIVATE -Wl,-z,now)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
 set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The window of `strahl view` (GLFW, OpenGL), a module only that command loads
+# (preview/window_module.h), so no other command pays for loading them.
+if(STRAHL_BUILD_PREVIEW)
+    add_library(strahl_preview_module MODULE preview/glfw_window.cpp)
+    target_include_directories(strahl_preview_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(strahl_preview_module PRIVATE glfw OpenGL::GL strahl_options)
+    set_target_properties(strahl_preview_module PROPERTIES OUTPUT_NAME strahl-preview PREFIX lib
+        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+    add_dependencies(strahl strahl_preview_module)
+endif()

@@ -12,10 +12,13 @@ add_executable(strahl_tests
     test_bvh.cpp
     test_camera.cpp
     test_cone.cpp
+    test_csg.cpp
     test_cylinder.cpp
     test_diagnostics.cpp
     test_determinism.cpp
     test_lexer.cpp
+    test_mesh_analysis.cpp
+    test_mesh_io.cpp
     test_nff.cpp
     test_optics.cpp
     test_parser.cpp
@@ -28,6 +31,7 @@ add_executable(strahl_tests
     test_shading.cpp
     test_spd_counts.cpp
     test_torus.cpp
+    test_transform.cpp
     test_triangle.cpp
     test_sphere.cpp
     test_volume.cpp
@@ -56,4 +60,7 @@ target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main nlohmann_json::n
 target_compile_definitions(strahl_cli_tests PRIVATE STRAHL_EXECUTABLE="$<TARGET_FILE:strahl>"
     STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strahl_cli_tests strahl)
+if(STRAHL_BUILD_PREVIEW)
+    target_sources(strahl_cli_tests PRIVATE test_cli_view.cpp)
+endif()
 catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")

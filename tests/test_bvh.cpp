@@ -220,7 +220,8 @@ struct Comparison {
 };
 
 bool same(const Crossing& a, const Crossing& b) {
-    return a.t == b.t && a.kind == b.kind && a.part == b.part && a.prim == b.prim;
+    return a.t == b.t && a.kind == b.kind && a.part == b.part && a.leaf == b.leaf &&
+           a.prim == b.prim;
 }
 
 /// The three scene queries with the BVH and with the plain loop, on one ray.
@@ -232,7 +233,7 @@ void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
     auto ref = closest_hit(scene, nullptr, ray, Range::forward());
     auto got = closest_hit(scene, &bvh, ray, Range::forward());
     bool hit_ok = ref.has_value() == got.has_value() &&
-                  (!ref || (ref->t == got->t && ref->part == got->part &&
+                  (!ref || (ref->t == got->t && ref->part == got->part && ref->leaf == got->leaf &&
                             (ref->prim == got->prim || ties_allowed)));
     if (!hit_ok) c.fail(c.hit_mismatch, "closest_hit differs", ray);
     c.hits += ref ? 1 : 0;
@@ -300,9 +301,9 @@ Primitive prim(Shape s, int material) {
     return p;
 }
 
-/// A random scene of every shape kind inside [-10, 10]³, plus a plane and an infinite
-/// cylinder. Materials: 0 opaque, 1 and 2 transparent (0.5 and 0.25: powers of two, so a
-/// product of them is exact in any order), 3 opaque.
+/// A random scene of every shape kind inside [-10, 10]³ (transformed and CSG ones too), plus a
+/// plane and an infinite cylinder. Materials: 0 opaque, 1 and 2 transparent (0.5 and 0.25: powers
+/// of two, so a product of them is exact in any order), 3 opaque.
 Scene random_scene(int count, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
     Scene s;
@@ -315,20 +316,20 @@ Scene random_scene(int count, std::uint64_t seed) {
         int material = static_cast<int>(uniform(rng, 0.0, 4.0));
         Vec3 c = point();
         Shape shape;
-        switch (i % 11) {
+        switch (i % 13) {
             case 0: shape = Sphere{c, size()}; break;
             case 1:
             case 2: {
                 Vec3 h = size() * random_unit(rng);
                 shape = make_cylinder(c - h, c + h, 0.5 * size(),
-                                      i % 11 == 1 ? CylinderKind::capped : CylinderKind::open);
+                                      i % 13 == 1 ? CylinderKind::capped : CylinderKind::open);
                 break;
             }
             case 3:
             case 4: {
                 Vec3 h = size() * random_unit(rng);
                 double rt = i % 2 == 0 ? 0.0 : 0.3 * size();
-                shape = make_cone(c - h, 0.6 * size(), c + h, rt, i % 11 == 3);
+                shape = make_cone(c - h, 0.6 * size(), c + h, rt, i % 13 == 3);
                 break;
             }
             case 5: {
@@ -368,6 +369,28 @@ Scene random_scene(int count, std::uint64_t seed) {
             case 9: {
                 double major = size();
                 shape = Torus{c, random_unit(rng), major, major * uniform(rng, 0.1, 0.8)};
+                break;
+            }
+            case 11: {
+                // A box or a torus, turned and stretched unevenly.
+                Affine m = translation(c) * rotation(random_unit(rng), uniform(rng, 0, 360)) *
+                           scaling(Vec3{size(), size(), 0.5 * size()});
+                Shape local = i % 2 == 0 ? Shape{Box{Vec3{-0.5}, Vec3{0.5}}}
+                                         : Shape{Torus{Vec3{0.0}, Vec3{0, 1, 0}, 0.8, 0.3}};
+                shape = transformed(local, m);
+                break;
+            }
+            case 12: {
+                // A sphere with a bite out of it, cut by a half-space; or a lens, moved.
+                double r = size();
+                Vec3 h = 0.6 * r * random_unit(rng);
+                if (i % 2 == 0) {
+                    shape = make_csg(CsgOp::subtract, {Sphere{c, r}, Sphere{c + h, 0.7 * r},
+                                                       Plane{c - 0.3 * h, glm::normalize(-h)}});
+                } else {
+                    shape = transformed(make_csg(CsgOp::intersect, {Sphere{-h, r}, Sphere{h, r}}),
+                                        translation(c) * scaling(Vec3{1.0, 0.6, 1.3}));
+                }
                 break;
             }
             default: {

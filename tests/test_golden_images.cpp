@@ -79,8 +79,8 @@ void check_golden(const std::string& name) {
 }
 
 // The scenes with a golden test; a scene file missing from this list fails the test below.
-const std::set<std::string> kGoldenScenes{"cylinders", "exercise16", "orthographic", "refraction",
-                                          "shadows",   "showcase",   "whitted"};
+const std::set<std::string> kGoldenScenes{"csg",        "cylinders", "exercise16", "orthographic",
+                                          "refraction", "shadows",   "showcase",   "whitted"};
 
 }  // namespace
 
@@ -112,6 +112,9 @@ TEST_CASE("golden image: shadows", "[golden]") {
 }
 TEST_CASE("golden image: refraction", "[golden]") {
     check_golden("refraction");
+}
+TEST_CASE("golden image: csg", "[golden]") {
+    check_golden("csg");
 }
 
 TEST_CASE("a broken render is caught by the golden comparison", "[golden]") {

@@ -1,6 +1,7 @@
 // Property test (pbrt's Reintersect): a ray leaving a surface must not hit that surface again,
-// for every shape kind at scales 1e-3 to 1e4, near the origin and far from it. (Cones have
-// their own harness in test_cone.cpp.)
+// for every shape kind at scales 1e-3 to 1e4, near the origin and far from it, and for a
+// transformed shape (an ellipsoid) and a CSG solid (a lens). (Cones have their own harness in
+// test_cone.cpp.)
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -33,7 +34,7 @@ constexpr double kDistRel = 1e-9;       // error allowed on the far-side distanc
                                         // of what the start offset can explain:
 constexpr double kOffsetBudget = 1e-8;  // the largest start offset accepted, × (1 + max|p|)
 
-enum class Kind { sphere, capped, open, infinite, plane, box, torus };
+enum class Kind { sphere, capped, open, infinite, plane, box, torus, ellipsoid, lens };
 
 const char* kind_name(Kind k) {
     switch (k) {
@@ -44,6 +45,8 @@ const char* kind_name(Kind k) {
         case Kind::plane: return "plane";
         case Kind::box: return "box";
         case Kind::torus: return "torus";
+        case Kind::ellipsoid: return "ellipsoid (a transformed sphere)";
+        case Kind::lens: return "lens (an intersection of two spheres)";
     }
     return "?";
 }
@@ -79,6 +82,17 @@ Shape random_shape(Kind kind, double size, bool far, std::mt19937_64& rng) {
         double major = size * uniform(rng, 0.8, 1.5);
         return Torus{centre, random_unit(rng), major, major * uniform(rng, 0.2, 0.6)};
     }
+    if (kind == Kind::ellipsoid) {
+        Vec3 axes =
+            size * Vec3{uniform(rng, 0.5, 1.5), uniform(rng, 0.5, 1.5), uniform(rng, 0.5, 1.5)};
+        return transformed(Sphere{Vec3{0.0}, 1.0},
+                           translation(centre) * rotation(random_unit(rng), 60.0) * scaling(axes));
+    }
+    if (kind == Kind::lens) {
+        double r = size * uniform(rng, 0.8, 1.5);
+        Vec3 h = r * uniform(rng, 0.3, 0.7) * random_unit(rng);
+        return make_csg(CsgOp::intersect, {Sphere{centre - h, r}, Sphere{centre + h, r}});
+    }
     Vec3 half_axis = 0.5 * size * uniform(rng, 1.0, 3.0) * random_unit(rng);
     CylinderKind ck = kind == Kind::capped ? CylinderKind::capped
                       : kind == Kind::open ? CylinderKind::open
@@ -91,6 +105,8 @@ Vec3 shape_centre(const Shape& s) {
     if (auto* pl = std::get_if<Plane>(&s)) return pl->point;
     if (auto* b = std::get_if<Box>(&s)) return 0.5 * (b->lo + b->hi);
     if (auto* t = std::get_if<Torus>(&s)) return t->center;
+    if (auto* e = std::get_if<Transformed>(&s)) return to_world(*e).offset;
+    if (std::holds_alternative<Csg>(s)) return bounds(s).center();
     const auto& c = std::get<Cylinder>(s);
     return 0.5 * (c.base + c.top);
 }
@@ -196,6 +212,42 @@ Expected torus_next(const Torus& tor, const Vec3& p, const Vec3& d, double size)
     return t < t_max ? Expected{} : no_hit();
 }
 
+/// Where a ray from the ellipsoid's surface at p goes out again along d: the far root in the
+/// unit sphere's space, where t means the same.
+Expected ellipsoid_exit(const Transformed& e, const Vec3& p, const Vec3& d) {
+    Vec3 q = e.to_local.point(p), v = e.to_local.vector(d);
+    double a = glm::dot(v, v), b = glm::dot(q, v), c = glm::dot(q, q) - 1.0;
+    double t = (-b + std::sqrt(std::max(0.0, b * b - a * c))) / a;
+    Vec3 far_normal = glm::normalize(glm::transpose(e.to_local.linear) * (q + t * v));
+    Expected x = hit_at(t, Part::surface);
+    x.far_cosine = std::abs(glm::dot(far_normal, d));
+    return x;
+}
+
+/// The nearer of the two spheres' far sides, from a point inside both (or on one); a tie (the
+/// rim) is not judged.
+Expected lens_exit(const Csg& lens, const Vec3& p, const Vec3& d, double size) {
+    double best = kInfinity, other = kInfinity;
+    Vec3 far_normal{0.0};
+    for (const Shape& leaf : lens.tree->leaves) {
+        const auto& s = std::get<Sphere>(leaf);
+        Vec3 o = p - s.center;
+        double b = glm::dot(o, d), c = glm::dot(o, o) - s.radius * s.radius;
+        double t = -b + std::sqrt(std::max(0.0, b * b - c));
+        if (t < best) {
+            other = best;
+            best = t;
+            far_normal = (o + t * d) / s.radius;
+        } else {
+            other = std::min(other, t);
+        }
+    }
+    if (other - best < kEdgeRel * size) return {};
+    Expected x = hit_at(best, Part::surface);
+    x.far_cosine = std::abs(glm::dot(far_normal, d));
+    return x;
+}
+
 Expected expected_next(const Shape& shape, const Vec3& p, Part part, const Vec3& n, const Vec3& d,
                        double size) {
     double cosine = -glm::dot(d, n);
@@ -211,7 +263,15 @@ Expected expected_next(const Shape& shape, const Vec3& p, Part part, const Vec3&
 
     double t = 0.0;
     Part next = Part::surface;
-    if (auto* b = std::get_if<Box>(&shape)) {
+    if (auto* ell = std::get_if<Transformed>(&shape)) {
+        Expected x = ellipsoid_exit(*ell, p, d);
+        if (x.t < kMinExpected * size) return {};
+        return x;
+    } else if (auto* lens = std::get_if<Csg>(&shape)) {
+        Expected x = lens_exit(*lens, p, d, size);
+        if (!x.judged || x.t < kMinExpected * size) return {};
+        return x;
+    } else if (auto* b = std::get_if<Box>(&shape)) {
         Expected e = box_exit(*b, p, d, size);
         if (!e.judged || e.t < kMinExpected * size) return {};
         return e;
@@ -320,7 +380,7 @@ Tally run_case(Kind kind, int scale_index, bool far) {
         ++tally.samples;
 
         Vec3 point, normal;
-        surface_at(shape, ray.at(hit->t), hit->part, point, normal);
+        surface_at(shape, ray.at(hit->t), hit->part, hit->leaf, point, normal);
         Vec3 facing = glm::dot(ray.dir, normal) < 0.0 ? normal : -normal;
         if (hit->part != Part::surface) ++tally.from_caps;
 
@@ -409,4 +469,10 @@ TEST_CASE("reintersect: box", "[reintersect][box]") {
 }
 TEST_CASE("reintersect: torus", "[reintersect][torus]") {
     check_kind(Kind::torus);
+}
+TEST_CASE("reintersect: ellipsoid, a transformed sphere", "[reintersect][transform]") {
+    check_kind(Kind::ellipsoid);
+}
+TEST_CASE("reintersect: lens, a CSG intersection of two spheres", "[reintersect][csg]") {
+    check_kind(Kind::lens);
 }

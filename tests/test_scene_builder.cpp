@@ -443,3 +443,69 @@ torus "ring" { center 1 2 3  axis 0 0 4  major 1  minor 0.25  material { color 1
     CHECK(load_error("torus { center 0 0 0  axis 0 0 0  major 1  minor 0.5 }")
               .find("t.scene:1:23: error: 'axis' must not be zero") == 0);
 }
+
+TEST_CASE("builder: transform steps apply in the order written", "[builder][transform]") {
+    Scene s = load(std::string(kCamera) +
+                   "sphere { center 0 0 0  radius 1  scale 1 2 1  rotate 0 0 1 90  "
+                   "translate 2 0 0 }\n"
+                   "box { translate 1 0 0  min 0 0 0  max 1 1 1  rotate 0 1 0 90  "
+                   "rotate 1 0 0 90  scale 3 }\n"
+                   "sphere { center 0 0 0  radius 1 }\n");
+    REQUIRE(s.primitives.size() == 3);
+    const auto* e = std::get_if<Transformed>(&s.primitives[0].shape);
+    REQUIRE(e);
+    CHECK(std::holds_alternative<Sphere>(*e->shape));
+    // Stretched along y to (0, 2, 0), a quarter turn about z to (-2, 0, 0), then moved.
+    Affine w = to_world(*e);
+    CHECK(glm::length(w.point(Vec3{0, 1, 0}) - Vec3{0, 0, 0}) <= 1e-12);
+    CHECK(glm::length(w.point(Vec3{0.0}) - Vec3{2, 0, 0}) <= 1e-12);
+    // The steps run in file order wherever the shape's own parameters stand, and repeat.
+    const auto* b = std::get_if<Transformed>(&s.primitives[1].shape);
+    REQUIRE(b);
+    Affine bw = to_world(*b);
+    Affine expected = scaling(Vec3{3.0}) * rotation(Vec3{1, 0, 0}, 90) *
+                      rotation(Vec3{0, 1, 0}, 90) * translation(Vec3{1, 0, 0});
+    Vec3 corner{1, 1, 1};
+    CHECK(glm::length(bw.point(corner) - expected.point(corner)) <= 1e-12);
+    CHECK(std::holds_alternative<Sphere>(s.primitives[2].shape));  // no steps: not wrapped
+}
+
+TEST_CASE("builder: CSG blocks", "[builder][csg]") {
+    Scene s =
+        load(std::string(kCamera) +
+             "material \"ivory\" { color 1 1 0.9 }\n"
+             "difference \"die\" {\n"
+             "    intersection {\n"
+             "        box { min -1 -1 -1  max 1 1 1 }\n"
+             "        sphere { center 0 0 0  radius 1.4 }\n"
+             "        translate 0 0 0.5\n"
+             "    }\n"
+             "    sphere { center 0 1.1 0  radius 0.2 }\n"
+             "    plane { point 0 -0.9 0  normal 0 1 0 }\n"
+             "    material \"ivory\"  rotate 0 1 0 30\n"
+             "}\n"
+             "union { sphere { center 0 0 0 radius 1 }  plane { point 0 0 0 normal 0 1 0 } }\n"
+             "intersection { sphere { center 0 0 0 radius 1 } }\n");
+    REQUIRE(s.primitives.size() == 3);
+    const Primitive& die = s.primitives[0];
+    CHECK(die.name == "die");
+    CHECK(s.materials[static_cast<size_t>(die.material)].name == "ivory");
+    CHECK(std::string(shape_name(die.shape)) == "difference");
+    // The block's own steps wrap the whole tree; the nested block's are passed to its leaves.
+    const auto* placed = std::get_if<Transformed>(&die.shape);
+    REQUIRE(placed);
+    const Csg& csg = std::get<Csg>(*placed->shape);
+    REQUIRE(csg.tree->leaves.size() == 4);
+    CHECK(csg.tree->nodes.size() == 2);
+    CHECK(csg.tree->nodes[0].op == CsgOp::subtract);
+    CHECK(csg.tree->nodes[1].op == CsgOp::intersect);
+    CHECK(std::holds_alternative<Transformed>(csg.tree->leaves[0]));
+    CHECK(std::holds_alternative<Transformed>(csg.tree->leaves[1]));
+    CHECK(std::holds_alternative<Sphere>(csg.tree->leaves[2]));
+    CHECK(std::holds_alternative<Plane>(csg.tree->leaves[3]));
+    CHECK(csg.tree->flipped == std::vector<bool>{false, false, true, true});
+    // An unbounded union is fine for rendering (volume mode refuses it).
+    CHECK_FALSE(bounds(s.primitives[1].shape).finite());
+    CHECK(s.primitives[2].material == 0);
+    CHECK(std::get<Csg>(s.primitives[2].shape).tree->leaves.size() == 1);
+}

@@ -31,7 +31,7 @@ VolumeReport measure(const std::string& body, VolumeRequest req = {}) {
 const double kSphereVolume = 4.0 / 3.0 * kPi;
 
 Crossing cr(double t, CrossingKind kind, int prim) {
-    return Crossing{t, kind, Part::surface, prim};
+    return Crossing{t, kind, Part::surface, -1, prim};
 }
 
 }  // namespace
@@ -132,6 +132,8 @@ TEST_CASE("volume: analytic solids at the default settings", "[volume]") {
         CHECK(glm::length(*r.centroid - Vec3{0.3, 1, -2}) <= 1e-5);
         CHECK(r.std_error > 0.0);
         CHECK(r.error_method.find("4 shifted lattices") != std::string::npos);
+        CHECK(r.signed_volume == Approx(r.volume).epsilon(1e-12));
+        CHECK(r.notes.empty());
     }
     SECTION("capped cylinder along an axis and oblique") {
         for (const char* top : {"0 2 0", "1.2 1.4 -0.7"}) {
@@ -178,11 +180,60 @@ TEST_CASE("volume: analytic solids at the default settings", "[volume]") {
         VolumeReport r = measure(body);
         CHECK(std::abs(rel(r.volume, 2 * kSphereVolume - lens)) <= 1e-5);
         CHECK_FALSE(r.exact_sum_is_exact);  // the closed forms only bound it
+        // The winding integral counts the lens twice (the divergence theorem's answer), and
+        // the report says the solids overlap.
+        CHECK(std::abs(rel(r.signed_volume, 2 * kSphereVolume)) <= 1e-5);
+        REQUIRE(r.notes.size() == 1);
+        CHECK_THAT(r.notes[0], Catch::Contains("overlap"));
         CHECK(*r.exact_sum == Approx(2 * kSphereVolume));
         VolumeRequest parity;
         parity.rule = InsideRule::parity;
         VolumeReport p = measure(body, parity);
         CHECK(std::abs(rel(p.volume, 2 * kSphereVolume - 2 * lens)) <= 1e-5);
+    }
+    SECTION("CSG and transformed solids") {
+        // A spherical cap of height h on a sphere of radius r: πh²(3r − h)/3.
+        auto cap = [](double r, double h) { return kPi * h * h * (3.0 * r - h) / 3.0; };
+        // The unit cube less a centred ball of radius 0.6, which pokes out through each face
+        // (0.5 from the centre) in a cap of height 0.1; the caps do not meet (the edges are
+        // 0.707 away).
+        double cube_minus_ball = 1.0 - (kSphereVolume * 0.216 - 6.0 * cap(0.6, 0.1));
+        CHECK(cube_minus_ball == Approx(0.2020354660).epsilon(1e-10));
+        VolumeReport d = measure(
+            "difference { box { min -0.5 -0.5 -0.5  max 0.5 0.5 0.5 }\n"
+            "             sphere { center 0 0 0  radius 0.6 }  material \"m\" }");
+        CHECK(std::abs(rel(d.volume, cube_minus_ball)) <= 1e-5);
+        CHECK_FALSE(d.exact_sum);  // CSG has no closed form
+        CHECK(glm::length(*d.centroid) <= 1e-5);
+
+        // Sphere ∩ half-space: a cap on a ball of radius 1.2, cut square to an oblique normal
+        // (a plane is the half-space behind its normal); its height is r less the plane's
+        // distance from the centre.
+        VolumeReport c = measure(
+            "intersection { sphere { center 0.3 -0.2 0.1  radius 1.2 }\n"
+            "  plane { point 0.6 0.4 0.5  normal -1 -2 -2 }  material \"m\" }");
+        double distance =
+            glm::dot(Vec3{0.6, 0.4, 0.5} - Vec3{0.3, -0.2, 0.1}, glm::normalize(Vec3{1, 2, 2}));
+        CHECK(std::abs(rel(c.volume, cap(1.2, 1.2 - distance))) <= 1e-5);
+
+        // A box turned and stretched: its volume times the scales' product.
+        VolumeReport b = measure(
+            "box { min 0 0 0  max 2 1 0.5  scale 1.5 0.8 1.2  rotate 1 1 0 35  "
+            "translate 0.5 -1 2  material \"m\" }");
+        CHECK(std::abs(rel(b.volume, 1.44)) <= 1e-5);
+        REQUIRE(b.exact_sum);
+        CHECK(*b.exact_sum == Approx(1.44).epsilon(1e-14));
+        // An ellipsoid of semi-axes 2, 0.5 and 1.25, turned: 4/3·π·abc.
+        VolumeReport e = measure(
+            "sphere { center 0 0 0  radius 1  scale 2 0.5 1.25  rotate 0 0 1 20  "
+            "translate 1 1 1  material \"m\" }");
+        CHECK(std::abs(rel(e.volume, kSphereVolume * 1.25)) <= 1e-5);
+        CHECK(glm::length(*e.centroid - Vec3{1, 1, 1}) <= 1e-5);
+        CHECK(*e.exact_sum == Approx(kSphereVolume * 1.25).epsilon(1e-14));
+        // A union with a half-space renders, but has no finite volume.
+        CHECK_THROWS_WITH(measure("union { sphere { center 0 0 0  radius 1 }\n"
+                                  "  plane { point 0 0 0  normal 0 1 0 }  material \"m\" }"),
+                          Catch::Contains("is unbounded"));
     }
 }
 

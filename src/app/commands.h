@@ -15,4 +15,7 @@ std::function<int()> add_volume_command(CLI::App& app);
 /// `strahl ray`.
 std::function<int()> add_ray_command(CLI::App& app);
 
+/// `strahl view`.
+std::function<int()> add_view_command(CLI::App& app);
+
 }  // namespace strahl

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("volume"), volume);
     auto ray = add_ray_command(app);
     commands.emplace_back(app.get_subcommand("ray"), ray);
+    auto view = add_view_command(app);
+    commands.emplace_back(app.get_subcommand("view"), view);
 
     try {
         app.parse(argc, argv);

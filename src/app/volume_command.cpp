@@ -29,6 +29,7 @@ struct VolumeArgs {
     std::string weights = "exact";
     std::string count = "winding";
     std::string camera = "fitted";
+    std::string lattice = "rotated";
     std::vector<double> dir;
     std::string convergence;
     std::optional<double> exact;
@@ -136,6 +137,7 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
     j["scene"] = a.scene;
     j["volume"] = r.volume;
     j["std_error"] = r.std_error;
+    j["signed_volume"] = r.signed_volume;
     j["error_method"] = r.error_method;
     j["rays"] = r.rays;
     j["seconds"] = r.seconds;
@@ -144,6 +146,7 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
     j["projection"] = q.projection == VolumeProjection::parallel ? "parallel" : "central";
     j["weights"] = q.weights == CentralWeights::exact ? "exact" : "pyramid";
     j["count"] = q.rule == InsideRule::winding ? "winding" : "parity";
+    j["lattice"] = q.lattice == LatticeKind::rotated ? "rotated" : "aligned";
     j["rays_per_side"] = q.rays;
     j["replicas"] = q.replicas;
     j["adaptive"] = q.adaptive;
@@ -194,6 +197,7 @@ int run_volume(VolumeArgs& a) {
     q.weights = a.weights == "pyramid" ? CentralWeights::pyramid : CentralWeights::exact;
     q.rule = a.count == "parity" ? InsideRule::parity : InsideRule::winding;
     q.scene_camera = a.camera == "scene";
+    q.lattice = a.lattice == "aligned" ? LatticeKind::aligned : LatticeKind::rotated;
     q.exact = a.exact;
     q.convergence = !a.convergence.empty();
     if (!a.dir.empty()) {
@@ -262,6 +266,11 @@ std::function<int()> add_volume_command(CLI::App& app) {
                     "What is inside: winding (entries minus exits > 0, overlaps count once; "
                     "default) or parity (even-odd)")
         ->check(CLI::IsMember({"winding", "parity"}));
+    cmd->add_option("--lattice", a->lattice,
+                    "Parallel rays: rotated (by an irrational angle and shift, default) or "
+                    "aligned (rows along the window, rays at cell centres: stalls on edges "
+                    "parallel to the rows; for comparison)")
+        ->check(CLI::IsMember({"rotated", "aligned"}));
     cmd->add_option("--rays", q.rays, "Rays along the longer side of the window (default 1024)")
         ->check(CLI::Range(2, limits::kMaxVolumeRays));
     cmd->add_flag("--adaptive", q.adaptive,

@@ -45,6 +45,14 @@ inline constexpr double kCheckerNudge = 1e-6;
 /// that several triangles share. Watertight triangle tests agree on such points to a few ulps.
 inline constexpr double kSameCrossingRel = 1e-10;
 
+/// Crossings of two CSG leaves closer than this along the line, relative to the scene-scale
+/// magnitude (1 + max|p|) of the point (as kOffsetRel), are one place where both surfaces meet:
+/// a face shared by two boxes, a sphere's cap cut flush by a plane. Computed by different
+/// formulas, such crossings differ by a few ulps of the coordinates; taken together they leave
+/// no sliver of zero length and no inner face. Well below kOffsetRel, so a ray leaving a CSG
+/// surface never starts between two crossings of one such place.
+inline constexpr double kCoincidentRel = 1e-12;
+
 /// Move a point off a surface along its normal, to the side `towards` points to.
 inline Vec3 offset_origin(const Vec3& p, const Vec3& normal, const Vec3& towards) {
     double offset = kOffsetRel * (1.0 + max_abs_component(p));

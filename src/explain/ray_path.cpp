@@ -16,7 +16,7 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
     all_crossings(scene, &bvh, ray, all);
     std::vector<bool> surface(scene.primitives.size());
     for (size_t i = 0; i < scene.primitives.size(); ++i) {
-        const Shape& s = scene.primitives[i].shape;
+        const Shape& s = untransformed(scene.primitives[i].shape);
         surface[i] = std::holds_alternative<Triangle>(s) || std::holds_alternative<Polygon>(s);
     }
     LineSegments line;
@@ -37,6 +37,7 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
             hit.t = c.t;
             hit.prim = c.prim;
             hit.part = c.part;
+            hit.leaf = c.leaf;
             SurfacePoint sp = surface_point(scene, ray, hit);
             e.point = sp.point;
             e.normal = sp.normal;

@@ -3,6 +3,9 @@
 
 namespace strahl {
 
+// The BVH keeps shapes in an array: the composite shapes must not make the variant bigger.
+static_assert(sizeof(Transformed) <= sizeof(Cone) && sizeof(Csg) <= sizeof(Cone));
+
 namespace {
 template <class... Fs>
 struct Overloaded : Fs... {
@@ -22,13 +25,20 @@ bool is_solid(const Shape& shape) {
                           [](const Polygon&) { return false; },
                           [](const Box&) { return true; },
                           [](const Torus&) { return true; },
+                          [](const Transformed& t) { return is_solid(*t.shape); },
+                          [](const Csg&) { return true; },
                       },
                       shape);
 }
 
 Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal) {
-    if (const auto* tri = std::get_if<Triangle>(&shape); tri && tri->has_normals) {
-        Vec3 n = strahl::shading_normal(*tri, point);
+    const auto* placed = std::get_if<Transformed>(&shape);
+    const Shape& local = placed ? *placed->shape : shape;
+    if (const auto* tri = std::get_if<Triangle>(&local); tri && tri->has_normals) {
+        Vec3 n = placed
+                     ? glm::normalize(glm::transpose(placed->to_local.linear) *
+                                      strahl::shading_normal(*tri, placed->to_local.point(point)))
+                     : strahl::shading_normal(*tri, point);
         // Keep the interpolated normal on the geometric normal's side.
         return glm::dot(n, normal) < 0.0 ? -n : n;
     }
@@ -45,8 +55,15 @@ const char* shape_name(const Shape& shape) {
                           [](const Polygon&) { return "polygon"; },
                           [](const Box&) { return "box"; },
                           [](const Torus&) { return "torus"; },
+                          [](const Transformed& t) { return shape_name(*t.shape); },
+                          [](const Csg& c) { return to_string(c.tree->nodes[0].op); },
                       },
                       shape);
+}
+
+const Shape& untransformed(const Shape& shape) {
+    const auto* placed = std::get_if<Transformed>(&shape);
+    return placed ? *placed->shape : shape;
 }
 
 const char* to_string(CrossingKind kind) {

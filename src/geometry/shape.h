@@ -1,21 +1,24 @@
-// The closed set of primitives as a std::variant, and the two questions every shape answers,
-// dispatched with std::visit: a shape added to the variant and missed here does not compile.
+// The closed set of shapes as a std::variant (declared in shape_fwd.h), and the questions every
+// shape answers, dispatched with std::visit: a shape added to the variant and missed here does
+// not compile.
 #pragma once
 
+#include <type_traits>
 #include <variant>
 
 #include "geometry/box.h"
 #include "geometry/cone.h"
+#include "geometry/csg.h"
 #include "geometry/cylinder.h"
 #include "geometry/plane.h"
 #include "geometry/polygon.h"
+#include "geometry/shape_fwd.h"
 #include "geometry/sphere.h"
 #include "geometry/torus.h"
+#include "geometry/transformed.h"
 #include "geometry/triangle.h"
 
 namespace strahl {
-
-using Shape = std::variant<Sphere, Cylinder, Cone, Plane, Triangle, Polygon, Box, Torus>;
 
 /// Nearest hit with t strictly inside `range` (rendering). Touches are not hits.
 inline std::optional<Hit> first_hit(const Shape& shape, const Ray& ray, Range range) {
@@ -27,9 +30,24 @@ inline void crossings(const Shape& shape, const Ray& line, CrossingList& out) {
     std::visit([&](const auto& s) { crossings(s, line, out); }, shape);
 }
 
-/// The point moved onto the surface, and the outward unit normal there.
+/// The point moved onto the surface, and the outward unit normal there. `leaf` is the hit's or
+/// crossing's Hit::leaf: the CSG leaf it lies on (other shapes ignore it).
+inline void surface_at(const Shape& shape, const Vec3& p, Part part, int leaf, Vec3& point,
+                       Vec3& normal) {
+    std::visit(
+        [&](const auto& s) {
+            using T = std::decay_t<decltype(s)>;
+            if constexpr (std::is_same_v<T, Csg> || std::is_same_v<T, Transformed>)
+                surface_at(s, p, part, leaf, point, normal);
+            else
+                surface_at(s, p, part, point, normal);
+        },
+        shape);
+}
+
+/// The same without a leaf: exact for every shape but CSG, where the nearest leaf is taken.
 inline void surface_at(const Shape& shape, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    std::visit([&](const auto& s) { surface_at(s, p, part, point, normal); }, shape);
+    surface_at(shape, p, part, -1, point, normal);
 }
 
 inline Bounds bounds(const Shape& shape) {
@@ -41,7 +59,10 @@ bool is_solid(const Shape& shape);
 /// The normal to shade with at a surface point: the outward normal, or for a triangle with
 /// vertex normals the interpolated one.
 Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal);
-/// The shape's keyword in the scene format ("sphere", "cylinder", "plane", ...).
+/// The shape's keyword in the scene format ("sphere", "cylinder", "plane", "union", ...); a
+/// transformed shape has the name of the primitive it places.
 const char* shape_name(const Shape& shape);
+/// The shape a Transformed places, or the shape itself.
+const Shape& untransformed(const Shape& shape);
 
 }  // namespace strahl

@@ -29,6 +29,7 @@ bool is_number(const syntax::Value& v) {
 }
 
 size_t number_count(Expect expect) {
+    if (expect == Expect::rotation) return 4;
     return expect == Expect::vec3 || expect == Expect::rgb ? 3 : 1;
 }
 
@@ -70,7 +71,7 @@ void check_numbers(const syntax::Param& p, Expect expect,
                                     (got % 3 == 0 ? "" : ", not a multiple of 3"));
     }
     size_t want = number_count(expect);
-    if (got == want) return;
+    if (got == want || (expect == Expect::scale && got == 3)) return;
     if (got < want) {
         if (const Token* word = stray_word(p, neighbours)) {
             std::string before = got == 0 ? "" : std::to_string(got) + " and then ";
@@ -122,6 +123,13 @@ std::string line_col(const SourceLoc& loc) {
     return std::to_string(loc.line) + ":" + std::to_string(loc.col);
 }
 
+std::optional<Vec3> unit(Vec3 v) {
+    double m = max_abs_component(v);
+    if (!(m > 0.0)) return std::nullopt;
+    v /= m;
+    return v / glm::length(v);
+}
+
 std::string format_number(double x) {
     if (x == std::floor(x) && std::abs(x) < 1e7) return std::to_string(static_cast<long long>(x));
     char buf[32];
@@ -146,7 +154,9 @@ void check_values(const syntax::Param& p, Expect expect,
         case Expect::whole_number:
         case Expect::vec3:
         case Expect::rgb:
-        case Expect::points: check_numbers(p, expect, neighbours); break;
+        case Expect::points:
+        case Expect::rotation:
+        case Expect::scale: check_numbers(p, expect, neighbours); break;
     }
     // Every number of the format is a coordinate, a size or smaller; a bigger one is a typo and
     // would only lose precision or overflow later.
@@ -163,7 +173,12 @@ void check_values(const syntax::Param& p, Expect expect,
 BlockReader::BlockReader(const syntax::Block& block, const Schema& schema)
     : block_(block), schema_(schema) {
     for (const syntax::Item& item : block.items) {
-        check_item(item, entries_.size());
+        const auto* b = std::get_if<syntax::Block>(&item);
+        if (b && schema.has_shapes && is_shape(b->name)) {
+            shapes_.push_back(b);
+            continue;
+        }
+        check_item(item);
         entries_.push_back(Entry{&item, false});
     }
     for (const ParamSpec& spec : schema.params) {
@@ -175,11 +190,11 @@ BlockReader::BlockReader(const syntax::Block& block, const Schema& schema)
     }
 }
 
-void BlockReader::check_item(const syntax::Item& item, size_t index) const {
+void BlockReader::check_item(const syntax::Item& item) const {
     const std::string& name = syntax::name_of(item);
     const ParamSpec* spec = schema_.find(name);
     if (!spec) unknown(item);
-    for (size_t i = 0; i < index; ++i) {
+    for (size_t i = 0; i < entries_.size() && !spec->repeatable; ++i) {
         if (syntax::name_of(*entries_[i].item) == name) {
             throw InputError(syntax::loc_of(item), "parameter " + quote(name) +
                                                        " given twice; the first is at " +
@@ -203,6 +218,11 @@ void BlockReader::unknown(const syntax::Item& item) const {
     std::vector<std::string_view> names = schema_.names();
     std::string block = std::string(schema_.name);
     std::string listing = " (its parameters: " + join(names) + ")";
+    if (schema_.has_shapes && is_shape(name)) {
+        throw InputError(at, quote(name) + " expects a block: " + name + " { ... }");
+    }
+    if (schema_.has_shapes)
+        listing = " (it holds shape blocks; its parameters: " + join(names) + ")";
     // Surface properties on a shape are the commonest slip: say where they go instead.
     if (schema_.find("material") && schema("material").find(name)) {
         throw InputError(at, quote(name) + " is not a parameter of " + block +
@@ -210,6 +230,13 @@ void BlockReader::unknown(const syntax::Item& item) const {
     }
     if (is_parameter_anywhere(name)) {
         throw InputError(at, quote(name) + " is not a parameter of " + block + listing);
+    }
+    if (schema_.has_shapes && std::holds_alternative<syntax::Block>(item) && !is_statement(name)) {
+        // A block inside a CSG block is meant as a shape.
+        std::string message = "unknown shape " + quote(name) + " in " + block;
+        if (auto near = suggest(name, shape_names()))
+            message += "; did you mean " + quote(*near) + "?";
+        throw InputError(at, message);
     }
     if (auto near = suggest(name, names)) {
         throw InputError(at, "unknown parameter " + quote(name) + " in " + block +
@@ -297,6 +324,17 @@ std::vector<Vec3> BlockReader::points(std::string_view name) {
     if (!p) return result;
     for (size_t k = 0; k + 2 < p->values.size(); k += 3)
         result.push_back({p->values[k].number, p->values[k + 1].number, p->values[k + 2].number});
+    return result;
+}
+
+std::vector<const syntax::Param*> BlockReader::in_order(std::span<const std::string_view> names) {
+    std::vector<const syntax::Param*> result;
+    for (Entry& e : entries_) {
+        const std::string& n = syntax::name_of(*e.item);
+        if (std::find(names.begin(), names.end(), n) == names.end()) continue;
+        e.used = true;
+        result.push_back(&std::get<syntax::Param>(*e.item));
+    }
     return result;
 }
 

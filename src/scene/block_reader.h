@@ -42,6 +42,10 @@ std::string line_col(const SourceLoc& loc);
 /// back exactly.
 std::string format_number(double x);
 
+/// The unit vector along v, or nothing for the zero vector. Scaling by the largest component
+/// first keeps tiny and huge vectors from underflowing or overflowing in the length.
+std::optional<Vec3> unit(Vec3 v);
+
 /// Checks that a parameter's values are what `expect` asks for (count and kinds) and that every
 /// number lies within ±limits::kMaxCoordinate. `neighbours` are the names allowed next to it; a
 /// missing value followed by any other word is reported at that word ("'radius' expects a
@@ -52,7 +56,8 @@ void check_values(const syntax::Param& param, Expect expect,
 class BlockReader {
 public:
     /// Checks every item of the block against the schema, in file order, then that every
-    /// required parameter is there. Throws InputError at the first problem.
+    /// required parameter is there. Throws InputError at the first problem. Shape blocks inside
+    /// a schema that has_shapes are not parameters: they are listed by shapes().
     BlockReader(const syntax::Block& block, const Schema& schema);
 
     const syntax::Block& block() const { return block_; }
@@ -70,6 +75,10 @@ public:
     std::vector<Vec3> points(std::string_view name);
     /// The raw item (a Param or a Block), for parameters that take either; nullptr if absent.
     const syntax::Item* item(std::string_view name);
+    /// Every parameter named in `names`, in file order: the repeatable ones, whose order counts.
+    std::vector<const syntax::Param*> in_order(std::span<const std::string_view> names);
+    /// The shape blocks inside, in file order.
+    const std::vector<const syntax::Block*>& shapes() const { return shapes_; }
 
     /// Throws for the first parameter (in file order) that no getter asked for.
     void finish() const;
@@ -81,11 +90,12 @@ private:
     };
     const syntax::Block& block_;
     const Schema& schema_;
-    std::vector<Entry> entries_;  ///< one per item, in file order
+    std::vector<Entry> entries_;  ///< one per parameter, in file order
+    std::vector<const syntax::Block*> shapes_;
 
     std::optional<size_t> find(std::string_view name) const;
     const syntax::Param* param(std::string_view name);
-    void check_item(const syntax::Item& item, size_t index) const;
+    void check_item(const syntax::Item& item) const;
     [[noreturn]] void unknown(const syntax::Item& item) const;
 };
 

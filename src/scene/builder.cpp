@@ -3,7 +3,6 @@
 // ranges, cross-checks between parameters, materials by name, and includes.
 #include "scene/builder.h"
 
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "scene/block_reader.h"
 #include "scene/limits.h"
 #include "scene/schema.h"
+#include "scene/shape_reader.h"
 #include "scene/suggest.h"
 
 namespace strahl {
@@ -35,15 +35,6 @@ void only_once(std::optional<SourceLoc>& first, const SourceLoc& here, const std
 
 bool before(const SourceLoc& a, const SourceLoc& b) {
     return a.line < b.line || (a.line == b.line && a.col < b.col);
-}
-
-/// The unit vector along v, or nothing for the zero vector. Scaling by the largest component
-/// first keeps tiny and huge vectors from underflowing or overflowing in the length.
-std::optional<Vec3> unit(Vec3 v) {
-    double m = max_abs_component(v);
-    if (!(m > 0.0)) return std::nullopt;
-    v /= m;
-    return v / glm::length(v);
 }
 
 /// The canonical form of a path, to recognise a file that is included again under another
@@ -86,7 +77,7 @@ struct Builder {
     std::string message = "unknown statement " + quote(name);
     if (auto near = suggest(name, statement_names())) {
         message += "; did you mean " + quote(*near) + "?";
-    } else if (auto note = planned_note(name)) {
+    } else if (auto note = statement_note(name)) {
         message += " (" + *note + ")";
     }
     throw InputError(at, message);
@@ -158,9 +149,7 @@ void Builder::statement(const syntax::Block& b, const syntax::File& f) {
     if (n == "point_light" || n == "directional_light") return light(b);
     if (n == "ambient_light") return ambient(b);
     if (n == "material") return named_material(b);
-    if (n == "sphere" || n == "cylinder" || n == "cone" || n == "plane" || n == "triangle" ||
-        n == "polygon" || n == "box" || n == "torus")
-        return shape(b, f);
+    if (is_shape(n)) return shape(b, f);
     if (n == "include") {
         throw InputError(b.loc,
                          "'include' expects a file name in quotes, not a block: "
@@ -273,154 +262,12 @@ void Builder::named_material(const syntax::Block& b) {
     material_used.push_back(false);
 }
 
-Cone read_cone(BlockReader& r) {
-    Vec3 base = r.vec3("base");
-    Vec3 top = r.vec3("top");
-    double base_radius = r.number("base_radius", 1.0, at_least(0.0));
-    double top_radius = r.number("top_radius", 0.0, at_least(0.0));
-    bool open = r.flag("open");
-    if (base_radius == 0.0 && top_radius == 0.0)
-        throw InputError(r.loc("top_radius"), "'base_radius' and 'top_radius' cannot both be 0");
-    if (!(glm::length(top - base) > 0.0))
-        throw InputError(r.loc("top"),
-                         "'base' and 'top' are the same point, so the cone has no axis");
-    return make_cone(base, base_radius, top, top_radius, !open);
-}
-
-Box read_box(BlockReader& r) {
-    Box b;
-    b.lo = r.vec3("min");
-    b.hi = r.vec3("max");
-    for (int k = 0; k < 3; ++k) {
-        if (!(b.lo[k] < b.hi[k])) {
-            throw InputError(r.loc("max"), "'max' must be greater than 'min' on every axis, but " +
-                                               std::string(1, "xyz"[k]) + " goes from " +
-                                               format_number(b.lo[k]) + " to " +
-                                               format_number(b.hi[k]));
-        }
-    }
-    return b;
-}
-
-Torus read_torus(BlockReader& r) {
-    Torus t;
-    t.center = r.vec3("center");
-    std::optional<Vec3> axis = unit(r.vec3("axis", t.axis));
-    if (!axis) throw InputError(r.loc("axis"), "'axis' must not be zero");
-    t.axis = *axis;
-    t.major = r.number("major", t.major, greater_than(0.0));
-    t.minor = r.number("minor", t.minor, greater_than(0.0));
-    // Only a ring torus has an inside that one quartic describes: with minor >= major the
-    // tube passes through the axis and the surface folds into itself (horn, spindle).
-    if (!(t.minor < t.major)) {
-        throw InputError(r.loc("minor"), "'minor' (" + format_number(t.minor) +
-                                             ") must be less than 'major' (" +
-                                             format_number(t.major) +
-                                             "): horn and spindle tori, whose tube reaches the "
-                                             "axis, are not supported");
-    }
-    return t;
-}
-
-Triangle read_triangle(BlockReader& r) {
-    Triangle t;
-    t.v0 = r.vec3("a");
-    t.v1 = r.vec3("b");
-    t.v2 = r.vec3("c");
-    if (!(double_area(t) > 0.0))
-        throw InputError(r.loc("c"), "the triangle's corners lie on one line, so it has no area");
-    int given = r.has("normal_a") + r.has("normal_b") + r.has("normal_c");
-    if (given == 0) return t;
-    if (given != 3) {
-        const char* missing = !r.has("normal_a")   ? "normal_a"
-                              : !r.has("normal_b") ? "normal_b"
-                                                   : "normal_c";
-        throw InputError(r.block().loc, std::string("vertex normals need all three of normal_a, "
-                                                    "normal_b and normal_c; '") +
-                                            missing + "' is missing");
-    }
-    Vec3* normals[3] = {&t.n0, &t.n1, &t.n2};
-    const char* names[3] = {"normal_a", "normal_b", "normal_c"};
-    for (int k = 0; k < 3; ++k) {
-        std::optional<Vec3> n = unit(r.vec3(names[k]));
-        if (!n) throw InputError(r.loc(names[k]), quote(names[k]) + " must not be zero");
-        *normals[k] = *n;
-    }
-    t.has_normals = true;
-    return t;
-}
-
-Polygon read_polygon(BlockReader& r) {
-    std::vector<Vec3> v = r.points("vertices");
-    double size = 0.0;
-    for (const Vec3& p : v) size = std::max(size, glm::length(p - v[0]));
-    if (!(polygon_area(v) > kDegenerateRel * size * size))
-        throw InputError(r.loc("vertices"), "the polygon has no area (its vertices lie on a line)");
-    Polygon poly = make_polygon(std::move(v));
-    // The vertices must lie in one plane: the intersection test uses the plane of the outline.
-    for (size_t k = 0; k < poly.vertices.size(); ++k) {
-        double off = std::abs(glm::dot(poly.vertices[k] - poly.vertices[0], poly.normal));
-        if (off > kPlanarRel * size) {
-            char distance[32];
-            std::snprintf(distance, sizeof distance, "%.3g", off);
-            throw InputError(r.loc("vertices"),
-                             "the polygon's vertices are not in one plane: vertex " +
-                                 std::to_string(k + 1) + " lies " + distance +
-                                 " off the plane through the outline");
-        }
-    }
-    return poly;
-}
-
 void Builder::shape(const syntax::Block& b, const syntax::File& f) {
     BlockReader r(b, schema(b.name));
     Primitive prim;
     prim.name = b.label ? b.label->text : "";
     prim.loc = b.loc;
-    if (b.name == "sphere") {
-        Sphere s;
-        s.center = r.vec3("center");
-        s.radius = r.number("radius", s.radius, greater_than(0.0));
-        prim.shape = s;
-    } else if (b.name == "cylinder") {
-        Vec3 base = r.vec3("base");
-        Vec3 top = r.vec3("top");
-        double radius = r.number("radius", 1.0, greater_than(0.0));
-        bool open = r.flag("open");
-        bool infinite = r.flag("infinite");
-        if (open && infinite) {
-            SourceLoc second =
-                before(r.loc("open"), r.loc("infinite")) ? r.loc("infinite") : r.loc("open");
-            throw InputError(second,
-                             "'open' and 'infinite' cannot both be given: a cylinder is capped "
-                             "(the default), open or infinite");
-        }
-        if (!(glm::length(top - base) > 0.0)) {
-            throw InputError(r.loc("top"),
-                             "'base' and 'top' are the same point, so the cylinder has no axis");
-        }
-        CylinderKind kind = open       ? CylinderKind::open
-                            : infinite ? CylinderKind::infinite
-                                       : CylinderKind::capped;
-        prim.shape = make_cylinder(base, top, radius, kind);
-    } else if (b.name == "cone") {
-        prim.shape = read_cone(r);
-    } else if (b.name == "triangle") {
-        prim.shape = read_triangle(r);
-    } else if (b.name == "polygon") {
-        prim.shape = read_polygon(r);
-    } else if (b.name == "box") {
-        prim.shape = read_box(r);
-    } else if (b.name == "torus") {
-        prim.shape = read_torus(r);
-    } else {
-        Plane pl;
-        pl.point = r.vec3("point");
-        std::optional<Vec3> n = unit(r.vec3("normal"));
-        if (!n) throw InputError(r.loc("normal"), "'normal' must not be zero");
-        pl.normal = *n;
-        prim.shape = pl;
-    }
+    prim.shape = read_shape(r);
     prim.material = shape_material(r, f);
     r.finish();
     scene.primitives.push_back(std::move(prim));

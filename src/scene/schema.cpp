@@ -10,6 +10,19 @@ namespace strahl {
 
 namespace {
 
+/// A shape's parameters followed by the transform steps every shape block takes.
+std::vector<ParamSpec> placed(std::vector<ParamSpec> params) {
+    params.push_back({"translate", Expect::vec3, false, true});
+    params.push_back({"rotate", Expect::rotation, false, true});
+    params.push_back({"scale", Expect::scale, false, true});
+    return params;
+}
+
+/// A CSG block: shape blocks inside, one material, and a transform for the whole.
+Schema csg_schema(std::string_view name) {
+    return {name, placed({{"material", Expect::material}}), true};
+}
+
 const std::vector<Schema>& all_schemas() {
     static const std::vector<Schema> schemas = {
         {"image",
@@ -47,56 +60,57 @@ const std::vector<Schema>& all_schemas() {
           {"ior", Expect::number},
           {"checker", Expect::block}}},
         {"checker", {{"even", Expect::rgb}, {"odd", Expect::rgb}, {"size", Expect::number}}},
-        {"sphere",
-         {{"center", Expect::vec3, true},
-          {"radius", Expect::number, true},
-          {"material", Expect::material}}},
-        {"cylinder",
-         {{"base", Expect::vec3, true},
-          {"top", Expect::vec3, true},
-          {"radius", Expect::number, true},
-          {"open", Expect::flag},
-          {"infinite", Expect::flag},
-          {"material", Expect::material}}},
-        {"plane",
-         {{"point", Expect::vec3, true},
-          {"normal", Expect::vec3, true},
-          {"material", Expect::material}}},
-        {"cone",
-         {{"base", Expect::vec3, true},
-          {"base_radius", Expect::number, true},
-          {"top", Expect::vec3, true},
-          {"top_radius", Expect::number, true},
-          {"open", Expect::flag},
-          {"material", Expect::material}}},
-        {"triangle",
-         {{"a", Expect::vec3, true},
-          {"b", Expect::vec3, true},
-          {"c", Expect::vec3, true},
-          {"normal_a", Expect::vec3},
-          {"normal_b", Expect::vec3},
-          {"normal_c", Expect::vec3},
-          {"material", Expect::material}}},
-        {"polygon", {{"vertices", Expect::points, true}, {"material", Expect::material}}},
-        {"box",
-         {{"min", Expect::vec3, true},
-          {"max", Expect::vec3, true},
-          {"material", Expect::material}}},
-        {"torus",
-         {{"center", Expect::vec3, true},
-          {"axis", Expect::vec3},
-          {"major", Expect::number, true},
-          {"minor", Expect::number, true},
-          {"material", Expect::material}}},
+        {"sphere", placed({{"center", Expect::vec3, true},
+                           {"radius", Expect::number, true},
+                           {"material", Expect::material}})},
+        {"cylinder", placed({{"base", Expect::vec3, true},
+                             {"top", Expect::vec3, true},
+                             {"radius", Expect::number, true},
+                             {"open", Expect::flag},
+                             {"infinite", Expect::flag},
+                             {"material", Expect::material}})},
+        {"plane", placed({{"point", Expect::vec3, true},
+                          {"normal", Expect::vec3, true},
+                          {"material", Expect::material}})},
+        {"cone", placed({{"base", Expect::vec3, true},
+                         {"base_radius", Expect::number, true},
+                         {"top", Expect::vec3, true},
+                         {"top_radius", Expect::number, true},
+                         {"open", Expect::flag},
+                         {"material", Expect::material}})},
+        {"triangle", placed({{"a", Expect::vec3, true},
+                             {"b", Expect::vec3, true},
+                             {"c", Expect::vec3, true},
+                             {"normal_a", Expect::vec3},
+                             {"normal_b", Expect::vec3},
+                             {"normal_c", Expect::vec3},
+                             {"material", Expect::material}})},
+        {"polygon", placed({{"vertices", Expect::points, true}, {"material", Expect::material}})},
+        {"box", placed({{"min", Expect::vec3, true},
+                        {"max", Expect::vec3, true},
+                        {"material", Expect::material}})},
+        {"torus", placed({{"center", Expect::vec3, true},
+                          {"axis", Expect::vec3},
+                          {"major", Expect::number, true},
+                          {"minor", Expect::number, true},
+                          {"material", Expect::material}})},
+        csg_schema("union"),
+        csg_schema("intersection"),
+        csg_schema("difference"),
     };
     return schemas;
 }
 
 constexpr std::string_view kStatements[] = {
-    "image",         "perspective", "orthographic", "point_light", "directional_light",
-    "ambient_light", "material",    "sphere",       "cylinder",    "cone",
-    "plane",         "triangle",    "polygon",      "box",         "torus",
-    "include",
+    "image",         "perspective",  "orthographic", "point_light", "directional_light",
+    "ambient_light", "material",     "sphere",       "cylinder",    "cone",
+    "plane",         "triangle",     "polygon",      "box",         "torus",
+    "union",         "intersection", "difference",   "include",
+};
+
+constexpr std::string_view kShapes[] = {
+    "sphere", "cylinder", "cone",  "plane",        "triangle",   "polygon",
+    "box",    "torus",    "union", "intersection", "difference",
 };
 
 }  // namespace
@@ -129,6 +143,14 @@ bool is_statement(std::string_view name) {
     return std::find(std::begin(kStatements), std::end(kStatements), name) != std::end(kStatements);
 }
 
+std::span<const std::string_view> shape_names() {
+    return kShapes;
+}
+
+bool is_shape(std::string_view name) {
+    return std::find(std::begin(kShapes), std::end(kShapes), name) != std::end(kShapes);
+}
+
 bool is_parameter_anywhere(std::string_view name) {
     for (const Schema& s : all_schemas()) {
         if (s.find(name)) return true;
@@ -136,12 +158,9 @@ bool is_parameter_anywhere(std::string_view name) {
     return false;
 }
 
-std::optional<std::string> planned_note(std::string_view name) {
-    if (name == "union" || name == "intersection" || name == "difference") {
-        return "CSG is planned but not supported yet";
-    }
+std::optional<std::string> statement_note(std::string_view name) {
     if (name == "transform" || name == "translate" || name == "rotate" || name == "scale") {
-        return "transforms are planned but not supported yet";
+        return "a transform goes inside the shape it moves: sphere { ... translate 0 1 0 }";
     }
     if (name == "mesh") return "meshes are planned but not supported yet";
     return std::nullopt;
@@ -158,6 +177,8 @@ std::string expects_phrase(Expect expect) {
         case Expect::block: return "a block";
         case Expect::material: return "a material name in quotes or a material { ... } block";
         case Expect::points: return "3 or more points of 3 numbers each (x y z x y z x y z ...)";
+        case Expect::rotation: return "4 numbers (axis x y z, then the angle in degrees)";
+        case Expect::scale: return "1 number or 3 numbers (x y z)";
     }
     return "?";
 }

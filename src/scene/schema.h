@@ -22,18 +22,24 @@ enum class Expect : std::uint8_t {
     block,         ///< a nested block: `checker { ... }`
     material,      ///< a material name (string) or an inline `material { ... }` block
     points,        ///< three or more points, three numbers each: x y z x y z x y z ...
+    rotation,      ///< four numbers: an axis x y z and an angle in degrees
+    scale,         ///< one number (the same on every axis) or three (x y z)
 };
 
 struct ParamSpec {
     std::string_view name;
     Expect expect = Expect::number;
     bool required = false;
+    /// May be given more than once: the transform steps, which apply in the order written.
+    bool repeatable = false;
 };
 
 /// The parameters of one kind of block (sphere, material, checker, ...).
 struct Schema {
     std::string_view name;
     std::vector<ParamSpec> params;
+    /// Shape blocks stand inside it, besides its parameters (the CSG blocks).
+    bool has_shapes = false;
 
     const ParamSpec* find(std::string_view param) const;
     std::vector<std::string_view> names() const;
@@ -46,12 +52,16 @@ const Schema& schema(std::string_view block);
 std::span<const std::string_view> statement_names();
 bool is_statement(std::string_view name);
 
+/// The statements that make a shape: the primitives and the CSG blocks.
+std::span<const std::string_view> shape_names();
+bool is_shape(std::string_view name);
+
 /// Whether some block of the format has a parameter of this name.
 bool is_parameter_anywhere(std::string_view name);
 
-/// For keywords of features that are planned but not there yet (CSG, transforms, cones,
-/// meshes), a note to add to the "unknown statement" error.
-std::optional<std::string> planned_note(std::string_view name);
+/// A note to add to the "unknown statement" error for a name that is not a statement but looks
+/// meant as one: a planned feature (meshes), or a transform step outside its shape.
+std::optional<std::string> statement_note(std::string_view name);
 
 /// How an expectation reads in messages: "a number", "3 numbers (x y z)", ...
 std::string expects_phrase(Expect expect);

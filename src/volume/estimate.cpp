@@ -142,6 +142,7 @@ enum class Problem { none, eye_inside, behind_eye, open_surface };
 
 struct RowResult {
     double volume = 0.0;
+    double signed_volume = 0.0;
     Vec3 moment{0.0};
     std::uint64_t rays = 0;
     std::uint64_t refined = 0;
@@ -195,6 +196,8 @@ std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const
             row.moment += w * (len * ray.origin +
                                0.5 * (seg.t_out * seg.t_out - seg.t_in * seg.t_in) * ray.dir);
         }
+        for (const WindingPiece& p : s.line.windings)
+            row.signed_volume += w * p.winding * (p.t_out - p.t_in);
     } else {
         if (s.line.origin_inside) {
             flag(Problem::eye_inside);
@@ -214,6 +217,10 @@ std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const
             double fourths = d1 * d1 * d1 * d1 - d0 * d0 * d0 * d0;
             row.volume += w * cubes / 3.0;
             row.moment += w * (cubes / 3.0 * ray.origin + fourths / 4.0 * unit);
+        }
+        for (const WindingPiece& p : s.line.windings) {
+            double d0 = p.t_in * len, d1 = p.t_out * len;
+            row.signed_volume += w * p.winding * (d1 * d1 * d1 - d0 * d0 * d0) / 3.0;
         }
     }
     return signature(s.crossings);
@@ -351,6 +358,7 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
     for (const RowResult& row : results) {
         if (row.problem != Problem::none) throw_problem(solids, row.problem, row.problem_prim);
         e.volume += row.volume;
+        e.signed_volume += row.signed_volume;
         e.moment += row.moment;
         e.rays += row.rays;
         e.refined_cells += row.refined;
@@ -360,13 +368,14 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
     return e;
 }
 
-void replica_placement(int replica, double& angle, Vec2& offset) {
+void replica_placement(int replica, LatticeKind kind, double& angle, Vec2& offset) {
     // 0.309 rad and (√2 − 1, √3 − 1): irrational, so no row of the lattice lines up with a
     // straight edge (docs/volume.md). Replica r > 0 adds a pseudo-random shift (a fixed
     // splitmix64 stream, so runs repeat): independent, uniform shifts make the replicas
     // independent estimates, whose spread is an honest error bar. Evenly spread shifts would
     // not be: together they form a finer lattice, whose error is far below their spread.
-    angle = 0.309;
+    const bool rotated = kind == LatticeKind::rotated;
+    angle = rotated ? 0.309 : 0.0;
     auto next = [state = 0x5eed0000ull + static_cast<std::uint64_t>(replica)]() mutable {
         std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -375,8 +384,8 @@ void replica_placement(int replica, double& angle, Vec2& offset) {
     };
     double u = replica > 0 ? next() : 0.0;
     double v = replica > 0 ? next() : 0.0;
-    offset.x = std::fmod(std::sqrt(2.0) - 1.0 + u, 1.0);
-    offset.y = std::fmod(std::sqrt(3.0) - 1.0 + v, 1.0);
+    offset.x = std::fmod((rotated ? std::sqrt(2.0) - 1.0 : 0.5) + u, 1.0);
+    offset.y = std::fmod((rotated ? std::sqrt(3.0) - 1.0 : 0.5) + v, 1.0);
 }
 
 }  // namespace strahl

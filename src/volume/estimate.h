@@ -45,7 +45,8 @@ struct EstimateOptions {
 
 struct Estimate {
     double volume = 0.0;
-    Vec3 moment{0.0};  ///< ∫ x dV, the first moments: centroid = moment / volume
+    double signed_volume = 0.0;  ///< ∫ winding dV (winding rule): the divergence theorem's value
+    Vec3 moment{0.0};            ///< ∫ x dV, the first moments: centroid = moment / volume
     std::uint64_t rays = 0;
     std::uint64_t refined_cells = 0;  ///< adaptive: cells cast again with more rays
     SegmentCounts counts;
@@ -57,8 +58,14 @@ struct Estimate {
 Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
                          const EstimateOptions& options);
 
-/// The lattice placement of replica r (0, 1, ...): the fixed irrational rotation and shift of
-/// the study (docs/volume.md); replicas after the first add independent uniform shifts.
-void replica_placement(int replica, double& angle, Vec2& offset);
+/// How a parallel lattice sits in its window. Rotated: by a fixed irrational angle and shift
+/// (the default, docs/volume.md). Aligned: rows along the window's sides, rays at cell centres,
+/// the textbook grid, kept to show why it is not the default.
+enum class LatticeKind { rotated, aligned };
+
+/// The lattice placement of replica r (0, 1, ...): for rotated lattices the fixed irrational
+/// rotation and shift of the study, for aligned ones cell centres; replicas after the first add
+/// independent uniform shifts.
+void replica_placement(int replica, LatticeKind kind, double& angle, Vec2& offset);
 
 }  // namespace strahl

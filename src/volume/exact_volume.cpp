@@ -1,6 +1,7 @@
 // The closed forms, one per solid.
 #include "volume/exact_volume.h"
 
+#include <cmath>
 #include <numbers>
 #include <type_traits>
 
@@ -37,6 +38,11 @@ std::optional<double> exact_volume(const Shape& shape) {
             } else if constexpr (std::is_same_v<T, Torus>) {
                 // Pappus: the tube's disc (πr²) swept around the circle of length 2πR.
                 return 2.0 * kPi * kPi * s.major * s.minor * s.minor;
+            } else if constexpr (std::is_same_v<T, Transformed>) {
+                // An affine map scales every volume by |det| of its linear part.
+                std::optional<double> v = exact_volume(*s.shape);
+                if (!v) return std::nullopt;
+                return *v * std::abs(glm::determinant(to_world(s).linear));
             } else {
                 return std::nullopt;
             }
@@ -61,6 +67,11 @@ std::optional<Vec3> exact_centroid(const Shape& shape) {
                 return 0.5 * (s.lo + s.hi);
             } else if constexpr (std::is_same_v<T, Torus>) {
                 return s.center;
+            } else if constexpr (std::is_same_v<T, Transformed>) {
+                // Affine maps keep centroids: the mean of the mapped points is the mapped mean.
+                std::optional<Vec3> c = exact_centroid(*s.shape);
+                if (!c) return std::nullopt;
+                return to_world(s).point(*c);
             } else {
                 return std::nullopt;
             }

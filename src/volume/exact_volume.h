@@ -7,8 +7,8 @@
 
 namespace strahl {
 
-/// The exact volume of a solid primitive; none for surfaces, unbounded solids and shapes
-/// without a closed form.
+/// The exact volume of a solid primitive (a transformed one: the primitive's times |det| of the
+/// map); none for surfaces, unbounded solids, CSG and shapes without a closed form.
 std::optional<double> exact_volume(const Shape& shape);
 
 /// Its centroid, where the volume has one.

@@ -30,9 +30,10 @@ Selection select_solids(const Scene& scene) {
     Selection sel;
     sel.scene.source = scene.source;
     for (const Primitive& p : scene.primitives) {
+        const Shape& base = untransformed(p.shape);  // a moved plane is still a plane
         bool is_surface =
-            std::holds_alternative<Triangle>(p.shape) || std::holds_alternative<Polygon>(p.shape);
-        if (std::holds_alternative<Plane>(p.shape)) {
+            std::holds_alternative<Triangle>(base) || std::holds_alternative<Polygon>(base);
+        if (std::holds_alternative<Plane>(base)) {
             sel.notes.push_back(
                 fmt::format("left out the plane {}: a half-space has no finite volume", label(p)));
             continue;
@@ -82,6 +83,7 @@ double standard_error(const std::vector<double>& v) {
 /// Every view × replica estimate at one lattice size.
 struct Level {
     std::vector<double> volumes;
+    double signed_sum = 0.0;
     Vec3 moment{0.0};
     std::vector<ViewResult> views;
     std::uint64_t rays = 0, border_rays = 0, refined = 0;
@@ -113,7 +115,7 @@ public:
                 o.adaptive = req_.adaptive;
                 o.split = req_.split;
                 o.threads = req_.threads;
-                replica_placement(r, o.angle, o.offset);
+                replica_placement(r, req_.lattice, o.angle, o.offset);
                 int unit = done_++;
                 if (req_.on_progress)
                     o.on_progress = [this, unit](double f) {
@@ -122,6 +124,7 @@ public:
                 Estimate e = estimate_volume(solids_, views_[v], o);
                 own.push_back(e.volume);
                 level.volumes.push_back(e.volume);
+                level.signed_sum += e.signed_volume;
                 level.moment += e.moment;
                 level.rays += e.rays;
                 level.refined += e.refined_cells;
@@ -208,6 +211,7 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
     const Level& top = levels.back();
 
     report.volume = mean(top.volumes);
+    report.signed_volume = top.signed_sum / static_cast<double>(top.volumes.size());
     report.views = top.views;
     report.rays = top.rays;
     report.refined_cells = top.refined;
@@ -247,6 +251,14 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.reference = report.volume;
         report.reference_source = fmt::format("the estimate at N = {}", req.rays);
     }
+    // Where the union and the winding integral part, solids overlap (or a mesh is inside out).
+    if (req.rule == InsideRule::winding &&
+        std::abs(report.signed_volume - report.volume) >
+            std::max(3.0 * report.std_error, 1e-9 * std::abs(report.volume)))
+        report.notes.push_back(fmt::format(
+            "the solids overlap: counted once the volume is {:.9g}, the sum of the solids (what "
+            "the divergence theorem gives a mesh) is {:.9g}",
+            report.volume, report.signed_volume));
     if (req.map_size > 0)
         report.map = thickness_map(solids, views[0], req.map_size, req.rule, req.threads);
     if (req.convergence)

@@ -19,6 +19,7 @@ struct VolumeRequest {
     VolumeProjection projection = VolumeProjection::parallel;
     CentralWeights weights = CentralWeights::exact;
     InsideRule rule = InsideRule::winding;
+    LatticeKind lattice = LatticeKind::rotated;
     bool scene_camera = false;  ///< the scene's camera instead of a fitted view
     Vec3 direction = default_view_direction();
     int views = 1;     ///< K directions (fixed_view_directions) if > 1
@@ -59,6 +60,9 @@ struct ConvergenceRow {
 
 struct VolumeReport {
     double volume = 0.0;
+    /// Winding rule: ∫ winding dV, the divergence theorem's answer (overlaps counted twice,
+    /// inside-out shells negative). Equal to `volume` unless shells overlap or are inverted.
+    double signed_volume = 0.0;
     double std_error = 0.0;
     std::string error_method;  ///< how std_error was obtained, in words
     std::optional<Vec3> centroid;

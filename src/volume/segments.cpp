@@ -44,6 +44,7 @@ std::uint64_t SegmentCounts::operator[](SegmentCategory c) const {
 void inside_segments(const CrossingList& sorted, InsideRule rule,
                      const std::vector<bool>& surface_prim, LineSegments& out) {
     out.inside.clear();
+    out.windings.clear();
     out.origin_inside = false;
     out.open_end = false;
     int winding = 0;
@@ -70,10 +71,14 @@ void inside_segments(const CrossingList& sorted, InsideRule rule,
             last_surface = &c;
         }
         bool was_inside = is_inside(winding);
-        if (rule == InsideRule::parity)
+        if (rule == InsideRule::parity) {
             winding ^= 1;
-        else
+        } else {
+            if (!out.windings.empty() && out.windings.back().t_out == kInfinity)
+                out.windings.back().t_out = c.t;
             winding += c.kind == CrossingKind::enter ? 1 : -1;
+            if (winding != 0) out.windings.push_back({c.t, kInfinity, winding});
+        }
         bool now_inside = is_inside(winding);
         if (!was_inside && now_inside) {
             out.inside.push_back({c.t, kInfinity, 0});

@@ -51,8 +51,19 @@ struct SegmentCounts {
 };
 
 /// What one line did.
+/// A stretch of the line with a non-zero winding number (entries minus exits so far).
+struct WindingPiece {
+    double t_in = 0.0;
+    double t_out = 0.0;
+    int winding = 0;
+};
+
 struct LineSegments {
     std::vector<Segment> inside;
+    /// Winding rule only: the stretches with winding ≠ 0. Their winding-weighted length is
+    /// what the divergence theorem measures for a mesh (an overlap counts twice); where it
+    /// differs from the inside length, shells overlap or a surface is turned inside out.
+    std::vector<WindingPiece> windings;
     /// Inside at the ray's origin (t = 0): the origin lies in a solid.
     bool origin_inside = false;
     /// The line is still inside at t = +inf: a surface that does not close (or an unbounded

@@ -1,0 +1,57 @@
+// Placing a shape by an affine map: rays in, surface points and normals out.
+#include "geometry/transformed.h"
+
+#include "geometry/shape.h"
+
+namespace strahl {
+
+namespace {
+
+Ray to_local(const Transformed& t, const Ray& ray) {
+    return {t.to_local.point(ray.origin), t.to_local.vector(ray.dir)};
+}
+
+}  // namespace
+
+Shape transformed(const Shape& shape, const Affine& to_world) {
+    if (const auto* placed = std::get_if<Transformed>(&shape))
+        return Transformed{placed->to_local * inverse(to_world), placed->shape};
+    return Transformed{inverse(to_world), std::make_shared<const Shape>(shape)};
+}
+
+Affine to_world(const Transformed& t) {
+    return inverse(t.to_local);
+}
+
+std::optional<Hit> first_hit(const Transformed& t, const Ray& ray, Range range) {
+    return first_hit(*t.shape, to_local(t, ray), range);
+}
+
+void crossings(const Transformed& t, const Ray& line, CrossingList& out) {
+    crossings(*t.shape, to_local(t, line), out);
+}
+
+void surface_at(const Transformed& t, const Vec3& p, Part part, int leaf, Vec3& point,
+                Vec3& normal) {
+    Vec3 local_point, local_normal;
+    surface_at(*t.shape, t.to_local.point(p), part, leaf, local_point, local_normal);
+    point = to_world(t).point(local_point);
+    // Tangents map by to_world's linear part L⁻¹; n·L·(L⁻¹v) = 0 keeps Lᵀn normal to them.
+    normal = glm::normalize(glm::transpose(t.to_local.linear) * local_normal);
+}
+
+Bounds bounds(const Transformed& t) {
+    Bounds local = bounds(*t.shape);
+    if (local.empty()) return local;
+    if (!local.finite()) return Bounds::infinite();
+    Affine w = to_world(t);
+    Bounds world;
+    for (int k = 0; k < 8; ++k) {
+        Vec3 corner{k & 1 ? local.hi.x : local.lo.x, k & 2 ? local.hi.y : local.lo.y,
+                    k & 4 ? local.hi.z : local.lo.z};
+        world.expand(w.point(corner));
+    }
+    return world;
+}
+
+}  // namespace strahl

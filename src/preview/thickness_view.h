@@ -1,0 +1,33 @@
+// The volume thickness map through the preview's camera (key V): the solids volume mode would
+// measure, each pixel's colour the length of its ray inside them (src/volume/thickness_map.h).
+#pragma once
+
+#include <vector>
+
+#include "accel/bvh.h"
+#include "render/image.h"
+#include "scene/scene.h"
+
+namespace strahl {
+
+/// The bounded closed solids and bare surfaces of a scene, chosen as `strahl volume` chooses
+/// them (planes, unbounded and open shapes are left out), with their BVH.
+struct MapSolids {
+    Scene scene;
+    Bvh bvh;
+    std::vector<bool> surface;
+};
+
+/// Picks the solids; none at all leaves solids.scene.primitives empty.
+MapSolids map_solids(const Scene& scene);
+
+struct ThicknessPicture {
+    Image image;  ///< the colour-mapped map with its scale bar (volume/map_image.h)
+    double max = 0.0;
+};
+
+/// The map seen through `camera` with an image of width × height pixels, one ray per pixel.
+ThicknessPicture thickness_picture(const MapSolids& solids, const Camera& camera, int width,
+                                   int height, int threads);
+
+}  // namespace strahl
