@@ -36,6 +36,7 @@ add_library(strahl_core STATIC
     scene/parser.cpp
     scene/scene.cpp
     scene/schema.cpp
+    scene/mesh_import.cpp
     scene/shape_reader.cpp
     scene/suggest.cpp
     render/camera.cpp

@@ -353,7 +353,7 @@ TEST_CASE("load: file errors", "[builder]") {
     } catch (const InputError& e) {
         CHECK(e.diagnostic() ==
               "model.obj3: error: scene file 'model.obj3' has the unsupported extension '.obj3' "
-              "(supported: .scene, .nff)");
+              "(supported: .scene, .nff, or a mesh: .obj, .stl, .ply, .off)");
     }
     TempDir dir;
     fs::create_directories(dir.path / "d.scene");

@@ -1,10 +1,17 @@
 // Volume mode against analytic volumes, and its parts: the inside segments and categories, the
 // pixel solid angle, the fitted views, the guard rails, and reproducibility.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "accel/bvh.h"
 #include "core/diag.h"
+#include "mesh/generate.h"
+#include "mesh/mesh_analysis.h"
+#include "mesh/write_mesh.h"
 #include "scene/load.h"
 #include "volume/estimate.h"
 #include "volume/measure.h"
@@ -402,4 +409,69 @@ TEST_CASE("volume: several views, and the convergence table", "[volume]") {
     double first = std::abs(rel(c.convergence.front().volume, *c.reference));
     double last = std::abs(rel(c.convergence.back().volume, *c.reference));
     CHECK(last < first / 100.0);
+}
+
+TEST_CASE("volume: meshes, with the divergence theorem beside the ray cast", "[volume][mesh]") {
+    namespace fs = std::filesystem;
+    fs::path dir = fs::temp_directory_path() / ("strahl-volume-mesh-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto write = [&](const std::string& name, const Mesh& m) {
+        std::string path = (dir / name).string();
+        write_stl_binary(m, path);
+        return path;
+    };
+    SECTION("two overlapping closed cubes: 1.875, not the divergence theorem's 2, and a warning") {
+        Mesh a = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
+        Mesh b = make_cube_mesh(Vec3{0.5}, Vec3{1.5});
+        for (auto t : b.triangles) {
+            for (auto& i : t) i += static_cast<std::int32_t>(a.positions.size());
+            a.triangles.push_back(t);
+        }
+        a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+        VolumeReport r = measure_volume(load_scene(write("two-cubes.stl", a)), VolumeRequest{});
+        CHECK(std::abs(r.volume - 1.875) <= 1e-5);
+        REQUIRE(r.meshes.size() == 1);
+        CHECK(r.meshes[0].divergence_volume == Approx(2.0).epsilon(1e-12));
+        CHECK(r.meshes[0].shells == 2);
+        bool warned = false;
+        for (const std::string& n : r.notes)
+            warned = warned || n.find("overlap") != std::string::npos;
+        CHECK(warned);
+    }
+    SECTION("an icosphere: the ray cast matches the polyhedron's exact volume") {
+        Mesh ico = make_icosphere(4, 1.0);
+        double exact = divergence_volume(ico);
+        VolumeReport r = measure_volume(load_scene(write("ico.stl", ico)), VolumeRequest{});
+        CHECK(std::abs(r.volume / exact - 1.0) <= 1e-5);
+        CHECK(r.open_rays == 0);
+        CHECK(r.notes.empty());
+        CHECK(r.meshes[0].open_edges == 0);
+    }
+    SECTION("an open mesh is reported, with its open edges counted") {
+        Mesh box = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
+        box.triangles.resize(10);  // one face gone
+        VolumeReport r = measure_volume(load_scene(write("open.stl", box)), VolumeRequest{});
+        REQUIRE(r.meshes.size() == 1);
+        CHECK(r.meshes[0].open_edges == 4);
+        CHECK(r.open_rays > 0);
+        bool said = false;
+        for (const std::string& n : r.notes)
+            said = said || n.find("is open: 4 edges") != std::string::npos;
+        CHECK(said);
+    }
+    SECTION("a mesh in a native scene, moved and scaled") {
+        write("cube.stl", make_cube_mesh(Vec3{0.0}, Vec3{1.0}));
+        std::string scene = (dir / "placed.scene").string();
+        std::ofstream(scene) << "material \"m\" { color 1 1 1 }\n"
+                                "mesh \"brick\" { file \"cube.stl\"  scale 2 1 0.5  rotate 0 1 0 30"
+                                "  translate 5 0 0  material \"m\" }\n";
+        Scene s = load_scene(scene, nullptr, false);
+        REQUIRE(s.primitives.size() == 12);
+        CHECK(s.primitives[0].name == "brick");
+        VolumeReport r = measure_volume(s, VolumeRequest{});
+        CHECK(std::abs(r.volume - 1.0) <= 1e-5);
+        CHECK(std::abs(r.centroid->x -
+                       (5.0 + std::cos(kPi / 6) * 1.0 + std::sin(kPi / 6) * 0.25)) <= 1e-4);
+    }
+    fs::remove_all(dir);
 }

@@ -116,6 +116,13 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
                        grouped(c.rays), c.volume, c.volume / *r.reference - 1.0,
                        c.std_error / *r.reference, c.seconds);
     }
+    for (const MeshCheck& m : r.meshes)
+        fmt::print(
+            "  mesh          {}: {} triangles, divergence theorem {:.9g} ({:+.2e} from the "
+            "ray cast), {} shell{}, {} open and {} inconsistent edges\n",
+            m.label, m.triangles, m.divergence_volume,
+            r.volume > 0 ? m.divergence_volume / r.volume - 1.0 : 0.0, m.shells,
+            m.shells == 1 ? "" : "s", m.open_edges, m.inconsistent_edges);
     if (r.map)
         fmt::print("  map           wrote {} ({}x{}, thickness 0 to {:.6g})\n", a.map, r.map->width,
                    r.map->height, r.map->max);
@@ -186,6 +193,17 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
                     {"width", r.map->width},
                     {"height", r.map->height},
                     {"max_thickness", r.map->max}};
+    json meshes = json::array();
+    for (const MeshCheck& m : r.meshes)
+        meshes.push_back({{"mesh", m.label},
+                          {"triangles", m.triangles},
+                          {"divergence_volume", m.divergence_volume},
+                          {"shells", m.shells},
+                          {"open_edges", m.open_edges},
+                          {"inconsistent_edges", m.inconsistent_edges},
+                          {"non_manifold_edges", m.non_manifold_edges}});
+    j["meshes"] = meshes;
+    j["open_rays"] = r.open_rays;
     j["notes"] = r.notes;
     fmt::print("{}\n", j.dump(2));
 }

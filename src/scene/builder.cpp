@@ -8,8 +8,10 @@
 #include <optional>
 
 #include "core/numeric.h"
+#include "mesh/read_mesh.h"
 #include "scene/block_reader.h"
 #include "scene/limits.h"
+#include "scene/mesh_import.h"
 #include "scene/schema.h"
 #include "scene/shape_reader.h"
 #include "scene/suggest.h"
@@ -69,6 +71,7 @@ struct Builder {
     void ambient(const syntax::Block& b);
     void named_material(const syntax::Block& b);
     void shape(const syntax::Block& b, const syntax::File& f);
+    void mesh(const syntax::Block& b, const syntax::File& f);
     int shape_material(BlockReader& r, const syntax::File& f);
     void include(const syntax::Param& p, const syntax::File& f);
 };
@@ -150,6 +153,7 @@ void Builder::statement(const syntax::Block& b, const syntax::File& f) {
     if (n == "ambient_light") return ambient(b);
     if (n == "material") return named_material(b);
     if (is_shape(n)) return shape(b, f);
+    if (n == "mesh") return mesh(b, f);
     if (n == "include") {
         throw InputError(b.loc,
                          "'include' expects a file name in quotes, not a block: "
@@ -271,6 +275,30 @@ void Builder::shape(const syntax::Block& b, const syntax::File& f) {
     prim.material = shape_material(r, f);
     r.finish();
     scene.primitives.push_back(std::move(prim));
+}
+
+void Builder::mesh(const syntax::Block& b, const syntax::File& f) {
+    BlockReader r(b, schema("mesh"));
+    MeshPlacement placement;
+    placement.name = b.label ? b.label->text : "";
+    placement.loc = b.loc;
+    const syntax::Value& file = std::get<syntax::Param>(*r.item("file")).values[0];
+    if (file.text.empty()) throw InputError(file.loc, "'file' needs a mesh file name");
+    std::string path = (fs::path(f.name).parent_path() / file.text).lexically_normal().string();
+    if (!is_mesh_file(path))
+        throw InputError(
+            file.loc,
+            "'" + file.text + "' is not a mesh file strahl reads: .obj, .stl, .ply or .off");
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw InputError(file.loc, "cannot open mesh file '" + path + "': " +
+                                       (fs::exists(path, ec) ? "not a regular file"
+                                                             : "No such file or directory"));
+    if (r.has("smooth")) placement.smooth_degrees = r.number("smooth", 30.0, between(0.0, 180.0));
+    placement.to_world = read_transform(r);
+    placement.material = shape_material(r, f);
+    r.finish();
+    add_mesh(scene, read_mesh(path), placement);
 }
 
 /// The material index for a shape: 0 (the default) if none is given, a new anonymous material

@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "scene/builder.h"
+#include "scene/mesh_import.h"
 #include "scene/nff_reader.h"
 #include "scene/parser.h"
 
@@ -18,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kSupported = ".scene, .nff";
+constexpr const char* kSupported = ".scene, .nff, or a mesh: .obj, .stl, .ply, .off";
 
 enum class Format { native, nff };
 
@@ -83,6 +84,7 @@ Scene build(Format format, std::string_view text, const std::string& name,
 
 Scene load_scene(const std::string& path, std::vector<std::string>* warnings,
                  bool camera_required) {
+    if (is_mesh_file(path)) return scene_from_mesh_file(path);
     Format format = check_extension(path, false);
     std::string reason;
     std::optional<std::string> text = read_file(path, reason);

@@ -10,6 +10,7 @@
 #include "core/diag.h"
 #include "core/math.h"
 #include "geometry/shape.h"
+#include "mesh/mesh.h"
 
 namespace strahl {
 
@@ -80,6 +81,18 @@ struct Primitive {
     SourceLoc loc;     ///< where the shape was defined
 };
 
+/// A mesh placed in the scene: its triangles are primitives [first_primitive, + count), and the
+/// mesh itself (in world coordinates, welded or not as the file was) is kept for volume mode's
+/// checks: the divergence theorem and the open or inconsistent edges.
+struct MeshInfo {
+    std::string name;
+    std::string file;
+    SourceLoc loc;
+    size_t first_primitive = 0;
+    size_t count = 0;
+    Mesh mesh;
+};
+
 struct Scene {
     std::string source;  ///< the file it came from
     ImageSettings image;
@@ -90,6 +103,7 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<Material> materials;  ///< materials[0] is the default material
     std::vector<Primitive> primitives;
+    std::vector<MeshInfo> meshes;
 };
 
 /// The neutral grey material shapes get when they name none.

@@ -72,6 +72,9 @@ const std::vector<Schema>& all_schemas() {
         {"plane", placed({{"point", Expect::vec3, true},
                           {"normal", Expect::vec3, true},
                           {"material", Expect::material}})},
+        {"mesh", placed({{"file", Expect::string, true},
+                         {"smooth", Expect::number},
+                         {"material", Expect::material}})},
         {"cone", placed({{"base", Expect::vec3, true},
                          {"base_radius", Expect::number, true},
                          {"top", Expect::vec3, true},
@@ -105,7 +108,7 @@ constexpr std::string_view kStatements[] = {
     "image",         "perspective",  "orthographic", "point_light", "directional_light",
     "ambient_light", "material",     "sphere",       "cylinder",    "cone",
     "plane",         "triangle",     "polygon",      "box",         "torus",
-    "union",         "intersection", "difference",   "include",
+    "union",         "intersection", "difference",   "mesh",        "include",
 };
 
 constexpr std::string_view kShapes[] = {
@@ -162,7 +165,6 @@ std::optional<std::string> statement_note(std::string_view name) {
     if (name == "transform" || name == "translate" || name == "rotate" || name == "scale") {
         return "a transform goes inside the shape it moves: sphere { ... translate 0 1 0 }";
     }
-    if (name == "mesh") return "meshes are planned but not supported yet";
     return std::nullopt;
 }
 

@@ -151,47 +151,6 @@ Polygon read_polygon(BlockReader& r) {
     return poly;
 }
 
-/// The transform steps in the order written, composed into one map (nothing if there are none).
-std::optional<Affine> read_transform(BlockReader& r) {
-    static constexpr std::string_view kSteps[] = {"translate", "rotate", "scale"};
-    std::vector<const syntax::Param*> steps = r.in_order(kSteps);
-    if (steps.empty()) return std::nullopt;
-    Affine to_world;
-    for (const syntax::Param* p : steps) {
-        const std::vector<syntax::Value>& v = p->values;
-        if (p->name == "translate") {
-            to_world = translation(Vec3{v[0].number, v[1].number, v[2].number}) * to_world;
-        } else if (p->name == "rotate") {
-            std::optional<Vec3> axis = unit(Vec3{v[0].number, v[1].number, v[2].number});
-            if (!axis) {
-                throw InputError(v[0].loc,
-                                 "the axis of 'rotate' must not be zero: rotate x y z degrees");
-            }
-            to_world = rotation(*axis, v[3].number) * to_world;
-        } else {
-            for (const syntax::Value& factor : v) {
-                if (factor.number == 0.0) {
-                    throw InputError(factor.loc,
-                                     "'scale' must not be 0: it would flatten the shape");
-                }
-            }
-            Vec3 factors =
-                v.size() == 1 ? Vec3{v[0].number} : Vec3{v[0].number, v[1].number, v[2].number};
-            to_world = scaling(factors) * to_world;
-        }
-    }
-    // Tiny scales can still multiply to nothing a double holds.
-    double det = glm::determinant(to_world.linear);
-    Affine to_local = inverse(to_world);
-    if (!(std::abs(det) > 0.0) || !std::isfinite(det) || !is_finite(to_local.linear[0]) ||
-        !is_finite(to_local.linear[1]) || !is_finite(to_local.linear[2])) {
-        throw InputError(steps.back()->loc,
-                         "the transform steps squash the shape flat: their scales multiply to "
-                         "almost 0");
-    }
-    return to_world;
-}
-
 std::optional<CsgOp> csg_op(std::string_view name) {
     if (name == "union") return CsgOp::unite;
     if (name == "intersection") return CsgOp::intersect;
@@ -272,6 +231,47 @@ Shape read_primitive(BlockReader& r) {
 }
 
 }  // namespace
+
+/// The transform steps in the order written, composed into one map (nothing if there are none).
+std::optional<Affine> read_transform(BlockReader& r) {
+    static constexpr std::string_view kSteps[] = {"translate", "rotate", "scale"};
+    std::vector<const syntax::Param*> steps = r.in_order(kSteps);
+    if (steps.empty()) return std::nullopt;
+    Affine to_world;
+    for (const syntax::Param* p : steps) {
+        const std::vector<syntax::Value>& v = p->values;
+        if (p->name == "translate") {
+            to_world = translation(Vec3{v[0].number, v[1].number, v[2].number}) * to_world;
+        } else if (p->name == "rotate") {
+            std::optional<Vec3> axis = unit(Vec3{v[0].number, v[1].number, v[2].number});
+            if (!axis) {
+                throw InputError(v[0].loc,
+                                 "the axis of 'rotate' must not be zero: rotate x y z degrees");
+            }
+            to_world = rotation(*axis, v[3].number) * to_world;
+        } else {
+            for (const syntax::Value& factor : v) {
+                if (factor.number == 0.0) {
+                    throw InputError(factor.loc,
+                                     "'scale' must not be 0: it would flatten the shape");
+                }
+            }
+            Vec3 factors =
+                v.size() == 1 ? Vec3{v[0].number} : Vec3{v[0].number, v[1].number, v[2].number};
+            to_world = scaling(factors) * to_world;
+        }
+    }
+    // Tiny scales can still multiply to nothing a double holds.
+    double det = glm::determinant(to_world.linear);
+    Affine to_local = inverse(to_world);
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det) || !is_finite(to_local.linear[0]) ||
+        !is_finite(to_local.linear[1]) || !is_finite(to_local.linear[2])) {
+        throw InputError(steps.back()->loc,
+                         "the transform steps squash the shape flat: their scales multiply to "
+                         "almost 0");
+    }
+    return to_world;
+}
 
 Shape read_shape(BlockReader& r) {
     std::optional<CsgOp> op = csg_op(r.block().name);

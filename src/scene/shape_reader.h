@@ -2,6 +2,9 @@
 // steps any shape block may carry. The builder adds the material and the label.
 #pragma once
 
+#include <optional>
+
+#include "core/affine.h"
 #include "geometry/shape.h"
 #include "scene/block_reader.h"
 
@@ -11,5 +14,9 @@ namespace strahl {
 /// moved by its transform steps. Leaves `material` for the caller, and r.finish(). Throws
 /// InputError at the first problem, in the block or in the shapes inside it.
 Shape read_shape(BlockReader& r);
+
+/// The block's transform steps (translate, rotate, scale) in the order written, composed into
+/// one map; nothing if there are none.
+std::optional<Affine> read_transform(BlockReader& r);
 
 }  // namespace strahl

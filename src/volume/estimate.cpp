@@ -141,6 +141,7 @@ private:
 enum class Problem { none, eye_inside, behind_eye, open_surface };
 
 struct RowResult {
+    std::uint64_t open_rays = 0;
     double volume = 0.0;
     double signed_volume = 0.0;
     Vec3 moment{0.0};
@@ -184,8 +185,11 @@ std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const
             }
     };
     if (s.line.open_end) {
-        flag(Problem::open_surface);
-        return 0;
+        // A surface that does not close (an open mesh): the ray never leaves. Its infinite
+        // last piece is dropped and the ray counted, so the report can say how many.
+        ++row.open_rays;
+        s.line.inside.pop_back();
+        if (!s.line.windings.empty()) s.line.windings.pop_back();
     }
     double w = sign * weight;
     if (parallel) {
@@ -241,14 +245,9 @@ std::string describe_solid(const MeasuredSolids& solids, int prim) {
             "the camera is inside {}: central projection needs the eye outside every solid "
             "(move the camera out, or use --projection parallel)",
             name));
-    if (p == Problem::behind_eye)
-        throw InputError(fmt::format(
-            "{} lies behind the camera: central projection sees only what is in front of the "
-            "eye (turn the camera, or use --projection parallel)",
-            name));
     throw InputError(fmt::format(
-        "a ray is still inside after its last crossing of {}: the surface is not closed, so it "
-        "has no inside to measure",
+        "{} lies behind the camera: central projection sees only what is in front of the eye "
+        "(turn the camera, or use --projection parallel)",
         name));
 }
 
@@ -358,6 +357,7 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
     for (const RowResult& row : results) {
         if (row.problem != Problem::none) throw_problem(solids, row.problem, row.problem_prim);
         e.volume += row.volume;
+        e.open_rays += row.open_rays;
         e.signed_volume += row.signed_volume;
         e.moment += row.moment;
         e.rays += row.rays;

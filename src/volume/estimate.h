@@ -48,6 +48,7 @@ struct Estimate {
     double signed_volume = 0.0;  ///< ∫ winding dV (winding rule): the divergence theorem's value
     Vec3 moment{0.0};            ///< ∫ x dV, the first moments: centroid = moment / volume
     std::uint64_t rays = 0;
+    std::uint64_t open_rays = 0;  ///< rays still inside after their last crossing (open surfaces)
     std::uint64_t refined_cells = 0;  ///< adaptive: cells cast again with more rays
     SegmentCounts counts;
     double seconds = 0.0;

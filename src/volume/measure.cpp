@@ -7,6 +7,7 @@
 
 #include "accel/bvh.h"
 #include "core/diag.h"
+#include "mesh/mesh_analysis.h"
 #include "volume/exact_volume.h"
 
 namespace strahl {
@@ -86,7 +87,7 @@ struct Level {
     double signed_sum = 0.0;
     Vec3 moment{0.0};
     std::vector<ViewResult> views;
-    std::uint64_t rays = 0, border_rays = 0, refined = 0;
+    std::uint64_t rays = 0, border_rays = 0, refined = 0, open_rays = 0;
     SegmentCounts counts;
     double seconds = 0.0;
 };
@@ -128,6 +129,7 @@ public:
                 level.moment += e.moment;
                 level.rays += e.rays;
                 level.refined += e.refined_cells;
+                level.open_rays += e.open_rays;
                 level.counts += e.counts;
                 level.seconds += e.seconds;
                 vr.rays += e.rays;
@@ -251,14 +253,43 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.reference = report.volume;
         report.reference_source = fmt::format("the estimate at N = {}", req.rays);
     }
+    report.open_rays = top.open_rays;
+    if (top.open_rays > 0)
+        report.notes.push_back(fmt::format(
+            "{} rays were still inside after their last crossing: a surface does not close, and "
+            "the volume counts only the parts between entries and exits",
+            top.open_rays));
+    for (const MeshInfo& m : scene.meshes) {
+        MeshTopology topo = analyse_topology(m.mesh);
+        MeshCheck c;
+        c.label = m.name.empty() ? m.file : fmt::format("'{}' ({})", m.name, m.file);
+        c.triangles = m.count;
+        c.divergence_volume = divergence_volume(m.mesh);
+        c.open_edges = topo.open_edges;
+        c.inconsistent_edges = topo.inconsistent_edges;
+        c.non_manifold_edges = topo.non_manifold_edges;
+        c.shells = topo.shells;
+        if (c.open_edges > 0)
+            report.notes.push_back(fmt::format(
+                "mesh {} is open: {} edges belong to one triangle only (holes), so it encloses "
+                "no volume and neither value can be trusted",
+                c.label, c.open_edges));
+        if (c.inconsistent_edges > 0)
+            report.notes.push_back(fmt::format(
+                "mesh {} has inconsistent orientation: {} edges are run the same way by both "
+                "their triangles (some triangles face inwards)",
+                c.label, c.inconsistent_edges));
+        report.meshes.push_back(c);
+    }
     // Where the union and the winding integral part, solids overlap (or a mesh is inside out).
     if (req.rule == InsideRule::winding &&
         std::abs(report.signed_volume - report.volume) >
             std::max(3.0 * report.std_error, 1e-9 * std::abs(report.volume)))
         report.notes.push_back(fmt::format(
             "the solids overlap: counted once the volume is {:.9g}, the sum of the solids (what "
-            "the divergence theorem gives a mesh) is {:.9g}",
-            report.volume, report.signed_volume));
+            "the divergence theorem gives a mesh) is {:.9g}{}",
+            report.volume, report.signed_volume,
+            scene.meshes.empty() ? "" : " (overlapping shells, or a mesh that cuts itself)"));
     if (req.map_size > 0)
         report.map = thickness_map(solids, views[0], req.map_size, req.rule, req.threads);
     if (req.convergence)

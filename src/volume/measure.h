@@ -50,6 +50,17 @@ struct ExactPart {
     double volume = 0.0;
 };
 
+/// A mesh of the scene, checked as a solid: the divergence theorem beside the ray cast.
+struct MeshCheck {
+    std::string label;
+    std::size_t triangles = 0;
+    double divergence_volume = 0.0;
+    std::size_t open_edges = 0;
+    std::size_t inconsistent_edges = 0;
+    std::size_t non_manifold_edges = 0;
+    std::size_t shells = 0;
+};
+
 struct ConvergenceRow {
     int n = 0;
     std::uint64_t rays = 0;
@@ -77,7 +88,9 @@ struct VolumeReport {
     /// The closed-form total: exact when the solids do not overlap, an upper bound otherwise.
     std::optional<double> exact_sum;
     bool exact_sum_is_exact = false;  ///< the solids' bounding boxes are disjoint
-    std::vector<std::string> notes;   ///< what was left out, and why
+    std::vector<std::string> notes;   ///< what was left out, and why; what looks wrong
+    std::vector<MeshCheck> meshes;
+    std::uint64_t open_rays = 0;  ///< rays that never left a solid (open surfaces)
     /// The value the convergence table compares with, and where it came from.
     std::optional<double> reference;
     std::string reference_source;
