@@ -78,6 +78,7 @@ set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX l
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
 
 add_executable(strahl
+    app/interrupt.cpp
     app/main.cpp
     app/progress.cpp
     app/ray_command.cpp

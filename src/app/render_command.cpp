@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/diag.h"
 #include "io/image_formats.h"
@@ -26,6 +27,7 @@ struct RenderArgs {
     std::vector<int> region;
     bool quiet = false;
     bool stats = false;
+    bool save_partial = false;
 };
 
 std::string default_output(const std::string& scene) {
@@ -76,8 +78,23 @@ int run_render(const RenderArgs& args) {
 
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };
+    InterruptGuard guard;
+    options.cancel = &interrupted();
     RenderResult result = render(scene, options);
     bar.finish();
+    if (result.cancelled) {
+        // Tiles not rendered are black; without --save-partial nothing is written, so an
+        // earlier image of the same name stays as it was.
+        if (!args.save_partial) {
+            fmt::print(stderr,
+                       "strahl: interrupted: nothing written (--save-partial keeps "
+                       "the finished tiles)\n");
+            return kInterruptedExit;
+        }
+        write_image_via_module(output, result.image);
+        fmt::print(stderr, "strahl: interrupted: wrote the finished tiles to {}\n", output);
+        return kInterruptedExit;
+    }
 
     auto write_start = std::chrono::steady_clock::now();
     write_image_via_module(output, result.image);
@@ -138,6 +155,9 @@ std::function<int()> add_render_command(CLI::App& app) {
                     "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (same pixels as the full image)")
         ->expected(4)
         ->type_name("X0 Y0 X1 Y1");
+    cmd->add_flag("--save-partial", args->save_partial,
+                  "On Ctrl-C, write the tiles finished so far (the rest black) instead of "
+                  "nothing");
     cmd->add_flag("-q,--quiet", args->quiet, "Print nothing but errors");
     cmd->add_flag("--stats", args->stats, "Print ray counts and timings in full");
     return [args] { return run_render(*args); };
