@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "core/diag.h"
 #include "explain/ray_path.h"
+#include "render/whitted.h"
 #include "scene/load.h"
 
 namespace strahl {
@@ -46,7 +47,56 @@ Vec3 vec_of(const std::vector<double>& v) {
     return {v[0], v[1], v[2]};
 }
 
-void print_text(const RayArgs& a, const Scene& scene, const RayPath& p) {
+std::string rgb(const Color& c) {
+    return "(" + num(c.r) + ", " + num(c.g) + ", " + num(c.b) + ")";
+}
+
+const char* kind_name(ShadingRecord::Kind k) {
+    switch (k) {
+        case ShadingRecord::Kind::camera: return "ray";
+        case ShadingRecord::Kind::reflection: return "reflection";
+        case ShadingRecord::Kind::refraction: return "refraction";
+    }
+    return "?";
+}
+
+void print_shading(const Scene& scene, const ShadingRecord& r, double factor, int indent) {
+    std::string pad(static_cast<size_t>(indent), ' ');
+    std::string head = r.kind == ShadingRecord::Kind::camera
+                           ? "ray"
+                           : fmt::format("{} (x {})", kind_name(r.kind), num(factor));
+    if (!r.hit) {
+        fmt::print("{}{} at depth {}: misses everything: background {}\n", pad, head, r.depth,
+                   rgb(r.result));
+        return;
+    }
+    const Material& m = scene.materials[static_cast<size_t>(r.material)];
+    fmt::print("{}{} at depth {}: hits {} at t = {}, {} (from {}), normal {}, material {}\n", pad,
+               head, r.depth, object_name(scene, r.prim), num(r.t), vec(r.point),
+               r.front_face ? "outside" : "inside", vec(r.normal),
+               m.name.empty() ? "(inline)" : "'" + m.name + "'");
+    fmt::print("{}  ambient {}\n", pad, rgb(r.ambient));
+    for (const ShadowRecord& s : r.shadows) {
+        if (!s.cast) {
+            fmt::print("{}  light {}: N.L = {}: the surface faces away, no shadow ray\n", pad,
+                       s.light + 1, num(s.n_dot_l));
+            continue;
+        }
+        std::string fate = s.transmission <= 0.0 ? "blocked"
+                           : s.transmission >= 1.0
+                               ? "clear"
+                               : fmt::format("{} gets through", num(s.transmission));
+        fmt::print("{}  light {}: N.L = {}, shadow ray along {}: {}; adds {}\n", pad, s.light + 1,
+                   num(s.n_dot_l), vec(s.ray.dir), fate, rgb(s.contribution));
+    }
+    if (r.total_internal_reflection) fmt::print("{}  total internal reflection\n", pad);
+    if (r.depth_limit) fmt::print("{}  depth limit reached: no secondary rays\n", pad);
+    for (const auto& [w, child] : r.children) print_shading(scene, *child, w, indent + 2);
+    fmt::print("{}  = {}\n", pad, rgb(r.result));
+}
+
+void print_text(const RayArgs& a, const Scene& scene, const RayPath& p,
+                const ShadingRecord& shade) {
     fmt::print("strahl ray: {}\n", a.scene);
     fmt::print("  ray           from {} along {} (t in units of this direction, |dir| = {})\n",
                vec(p.ray.origin), vec(p.ray.dir), num(glm::length(p.ray.dir)));
@@ -73,9 +123,47 @@ void print_text(const RayArgs& a, const Scene& scene, const RayPath& p) {
         "  central       eye at the origin: sum of (d_exit^3 - d_enter^3)/3 = {}: the ray adds "
         "that x its pixel's solid angle\n",
         num(p.central_factor));
+    fmt::print("shading (Whitted, depth limit {})\n", scene.image.max_depth);
+    print_shading(scene, shade, 1.0, 2);
 }
 
-void print_json(const RayArgs& a, const Scene& scene, const RayPath& p) {
+nlohmann::json shading_json(const Scene& scene, const ShadingRecord& r, double factor) {
+    using nlohmann::json;
+    auto v3 = [](const Vec3& v) { return json::array({v.x, v.y, v.z}); };
+    json j;
+    j["kind"] = kind_name(r.kind);
+    j["depth"] = r.depth;
+    j["factor"] = factor;
+    j["origin"] = v3(r.ray.origin);
+    j["direction"] = v3(r.ray.dir);
+    j["hit"] = r.hit;
+    if (r.hit) {
+        j["object"] = object_name(scene, r.prim);
+        j["t"] = r.t;
+        j["point"] = v3(r.point);
+        j["normal"] = v3(r.normal);
+        j["ambient"] = v3(r.ambient);
+        json shadows = json::array();
+        for (const ShadowRecord& s : r.shadows)
+            shadows.push_back({{"light", s.light + 1},
+                               {"n_dot_l", s.n_dot_l},
+                               {"cast", s.cast},
+                               {"transmission", s.transmission},
+                               {"contribution", v3(s.contribution)}});
+        j["shadow_rays"] = shadows;
+        json children = json::array();
+        for (const auto& [w, child] : r.children)
+            children.push_back(shading_json(scene, *child, w));
+        j["secondary"] = children;
+        j["total_internal_reflection"] = r.total_internal_reflection;
+        j["depth_limit"] = r.depth_limit;
+    }
+    j["color"] = v3(r.result);
+    return j;
+}
+
+void print_json(const RayArgs& a, const Scene& scene, const RayPath& p,
+                const ShadingRecord& shade) {
     using nlohmann::json;
     auto v3 = [](const Vec3& v) { return json::array({v.x, v.y, v.z}); };
     auto t = [](double x) { return std::isfinite(x) ? json(x) : json(x > 0 ? "inf" : "-inf"); };
@@ -102,6 +190,7 @@ void print_json(const RayArgs& a, const Scene& scene, const RayPath& p) {
     j["segments"] = segs;
     j["volume"] = {{"parallel_inside_length", p.inside_length},
                    {"central_factor", p.central_factor}};
+    j["shading"] = shading_json(scene, shade, 1.0);
     fmt::print("{}\n", j.dump(2));
 }
 
@@ -122,10 +211,14 @@ int run_ray(const RayArgs& a) {
     Bvh bvh = build_bvh(scene.primitives);
     RayPath path = trace_ray_path(scene, bvh, Ray{from, dir},
                                   a.count == "parity" ? InsideRule::parity : InsideRule::winding);
+    RayCounts counts;
+    TraceContext ctx{scene, counts, &bvh};
+    ShadingRecord shade;
+    trace(ctx, Ray{from, dir}, 1, 1.0, &shade);
     if (a.json)
-        print_json(a, scene, path);
+        print_json(a, scene, path, shade);
     else
-        print_text(a, scene, path);
+        print_text(a, scene, path, shade);
     return 0;
 }
 

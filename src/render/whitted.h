@@ -8,6 +8,7 @@
 #include "accel/bvh.h"
 #include "core/ray.h"
 #include "render/ray_counts.h"
+#include "render/shading_record.h"
 #include "scene/scene.h"
 
 namespace strahl {
@@ -27,6 +28,9 @@ struct TraceContext {
 /// Radiance arriving along `ray` (not counted here: the caller counts its own ray by kind).
 /// `depth` is the ray's depth (camera ray = 1); `weight` its weight in the pixel, for the
 /// optional cutoff.
-Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight);
+/// With `record`, everything the shader does for this ray and its descendants is written into
+/// it (see render/shading_record.h).
+Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
+            ShadingRecord* record = nullptr);
 
 }  // namespace strahl
