@@ -7,6 +7,7 @@
 #include <string>
 
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -28,17 +29,8 @@ bool inside(const Box& b, const Vec3& p) {
     return glm::all(glm::lessThanEqual(b.lo, p)) && glm::all(glm::lessThanEqual(p, b.hi));
 }
 
-double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-    for (;;) {
-        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-        double l2 = glm::dot(v, v);
-        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
-    }
-}
+using strahl::testing::random_unit;
+using strahl::testing::uniform;
 
 }  // namespace
 

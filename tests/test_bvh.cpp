@@ -14,6 +14,7 @@
 
 #include "accel/bvh.h"
 #include "geometry/shape.h"
+#include "random_geometry.h"
 #include "render/intersect.h"
 #include "scene/load.h"
 
@@ -161,17 +162,8 @@ Bounds scene_bounds(const Scene& scene) {
     return b;
 }
 
-double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-    for (;;) {
-        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-        double l2 = glm::dot(v, v);
-        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
-    }
-}
+using strahl::testing::random_unit;
+using strahl::testing::uniform;
 
 Vec3 random_in(const Bounds& b, std::mt19937_64& rng) {
     return Vec3{uniform(rng, b.lo.x, b.hi.x), uniform(rng, b.lo.y, b.hi.y),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -247,17 +248,8 @@ struct Leaf {
     bool sphere;      ///< a unit ball in its local space, or else the box [-1, 1]³
 };
 
-double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-    for (;;) {
-        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-        double l2 = glm::dot(v, v);
-        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
-    }
-}
+using strahl::testing::random_unit;
+using strahl::testing::uniform;
 
 Leaf random_leaf(std::mt19937_64& rng) {
     Affine to_world =

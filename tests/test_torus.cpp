@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -70,17 +71,8 @@ void parametric(const Torus& t, double u, double v, Vec3& point, Vec3& normal) {
     point = t.center + t.major * radial + t.minor * normal;
 }
 
-double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-    for (;;) {
-        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-        double l2 = glm::dot(v, v);
-        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
-    }
-}
+using strahl::testing::random_unit;
+using strahl::testing::uniform;
 
 Torus random_torus(std::mt19937_64& rng, double thinnest = 0.1) {
     double major = uniform(rng, 0.5, 2.0);

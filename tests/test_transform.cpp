@@ -8,6 +8,7 @@
 #include <string>
 
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -19,17 +20,8 @@ constexpr double kTRel = 1e-9;       // t from the two paths, relative to the sh
 constexpr double kNormalAbs = 1e-8;  // the normals from the two paths
 constexpr double kExact = 1e-12;
 
-double uniform(std::mt19937_64& rng, double lo = 0.0, double hi = 1.0) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-
-Vec3 random_unit(std::mt19937_64& rng) {
-    for (;;) {
-        Vec3 v{uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)};
-        double l2 = glm::dot(v, v);
-        if (l2 <= 1.0 && l2 > 1e-6) return glm::normalize(v);
-    }
-}
+using strahl::testing::random_unit;
+using strahl::testing::uniform;
 
 /// A rigid motion with a uniform scale: a sphere stays a sphere, a cylinder a cylinder.
 Affine random_similarity(std::mt19937_64& rng, double scale) {

@@ -2,6 +2,7 @@
 // shape answers, used by volume mode, CSG and the ray explainer.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "geometry/hit.h"
@@ -31,5 +32,22 @@ static_assert(sizeof(Crossing) <= 16, "volume mode sorts millions of crossings")
 using CrossingList = std::vector<Crossing>;
 
 const char* to_string(CrossingKind kind);
+
+/// Sorts crossings by `before`, keeping the order of ties. Lists of a few crossings are the rule
+/// (volume mode sorts millions of them): insertion sort, stable and allocation-free, beats
+/// std::stable_sort's buffer there.
+template <class Before>
+void stable_sort_crossings(CrossingList& list, Before before) {
+    if (list.size() > 64) {
+        std::stable_sort(list.begin(), list.end(), before);
+        return;
+    }
+    for (size_t i = 1; i < list.size(); ++i) {
+        Crossing c = list[i];
+        size_t j = i;
+        for (; j > 0 && before(c, list[j - 1]); --j) list[j] = list[j - 1];
+        list[j] = c;
+    }
+}
 
 }  // namespace strahl

@@ -64,17 +64,7 @@ Bounds node_bounds(const CsgTree& tree, std::int32_t node) {
 /// Sorts the leaves' crossings by t. Each leaf's own are in order already, and ties keep leaf
 /// order (the sort is stable), so the walk does not depend on how the sort breaks them.
 void sort_by_t(CrossingList& events) {
-    auto before = [](const Crossing& a, const Crossing& b) { return a.t < b.t; };
-    if (events.size() <= 64) {
-        for (size_t i = 1; i < events.size(); ++i) {
-            Crossing c = events[i];
-            size_t j = i;
-            for (; j > 0 && before(c, events[j - 1]); --j) events[j] = events[j - 1];
-            events[j] = c;
-        }
-    } else {
-        std::stable_sort(events.begin(), events.end(), before);
-    }
+    stable_sort_crossings(events, [](const Crossing& a, const Crossing& b) { return a.t < b.t; });
 }
 
 /// Walks the whole line from -inf, where every leaf is outside, and calls emit(crossing) at

@@ -82,22 +82,10 @@ void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, Crossing
                               for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
                               return true;
                           });
-    // Sort by t, ties by primitive, so the order does not depend on the traversal. Lines
-    // through a few solids are the rule (volume mode casts millions): insertion sort, stable
-    // and allocation-free, beats std::stable_sort's buffer there.
-    auto before = [](const Crossing& a, const Crossing& b) {
+    // Sort by t, ties by primitive, so the order does not depend on the traversal.
+    stable_sort_crossings(out, [](const Crossing& a, const Crossing& b) {
         return a.t < b.t || (a.t == b.t && a.prim < b.prim);
-    };
-    if (out.size() <= 32) {
-        for (size_t i = 1; i < out.size(); ++i) {
-            Crossing c = out[i];
-            size_t j = i;
-            for (; j > 0 && before(c, out[j - 1]); --j) out[j] = out[j - 1];
-            out[j] = c;
-        }
-    } else {
-        std::stable_sort(out.begin(), out.end(), before);
-    }
+    });
 }
 
 }  // namespace strahl
