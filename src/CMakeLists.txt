@@ -39,6 +39,7 @@ add_library(strahl_core STATIC
     scene/mesh_import.cpp
     scene/shape_reader.cpp
     scene/suggest.cpp
+    render/aov.cpp
     render/camera.cpp
     render/intersect.cpp
     render/optics.cpp

@@ -8,6 +8,7 @@ add_library(strahl_test_main OBJECT main.cpp)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
 
 add_executable(strahl_tests
+    test_aov.cpp
     test_box.cpp
     test_bvh.cpp
     test_camera.cpp

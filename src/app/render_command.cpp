@@ -12,6 +12,7 @@
 #include "core/diag.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
+#include "render/aov.h"
 #include "render/render.h"
 #include "scene/limits.h"
 #include "scene/load.h"
@@ -28,6 +29,7 @@ struct RenderArgs {
     bool quiet = false;
     bool stats = false;
     bool save_partial = false;
+    std::string aov;
 };
 
 std::string default_output(const std::string& scene) {
@@ -80,7 +82,8 @@ int run_render(const RenderArgs& args) {
     options.on_progress = [&](double f) { bar.update(f); };
     InterruptGuard guard;
     options.cancel = &interrupted();
-    RenderResult result = render(scene, options);
+    RenderResult result = args.aov.empty() ? render(scene, options)
+                                            : render_aov(scene, options, *aov_from_name(args.aov));
     bar.finish();
     if (result.cancelled) {
         // Tiles not rendered are black; without --save-partial nothing is written, so an
@@ -155,6 +158,10 @@ std::function<int()> add_render_command(CLI::App& app) {
                     "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (same pixels as the full image)")
         ->expected(4)
         ->type_name("X0 Y0 X1 Y1");
+    cmd->add_option("--aov", args->aov,
+                    "Write a debug image instead of the shaded one: normal, depth, hits (surfaces "
+                    "crossed) or object (a colour per primitive); one ray per pixel")
+        ->check(CLI::IsMember({"normal", "depth", "hits", "object"}));
     cmd->add_flag("--save-partial", args->save_partial,
                   "On Ctrl-C, write the tiles finished so far (the rest black) instead of "
                   "nothing");
