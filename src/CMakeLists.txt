@@ -18,6 +18,7 @@ add_library(strahl_core STATIC
     geometry/torus.cpp
     geometry/transformed.cpp
     geometry/triangle.cpp
+    geometry/triangle_mesh.cpp
     mesh/generate.cpp
     mesh/mesh_analysis.cpp
     mesh/obj_reader.cpp

@@ -212,7 +212,7 @@ struct Comparison {
 };
 
 bool same(const Crossing& a, const Crossing& b) {
-    return a.t == b.t && a.kind == b.kind && a.part == b.part && a.leaf == b.leaf &&
+    return a.t == b.t && a.kind == b.kind && a.part == b.part && a.element == b.element &&
            a.prim == b.prim;
 }
 
@@ -225,7 +225,7 @@ void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
     auto ref = closest_hit(scene, nullptr, ray, Range::forward());
     auto got = closest_hit(scene, &bvh, ray, Range::forward());
     bool hit_ok = ref.has_value() == got.has_value() &&
-                  (!ref || (ref->t == got->t && ref->part == got->part && ref->leaf == got->leaf &&
+                  (!ref || (ref->t == got->t && ref->part == got->part && ref->element == got->element &&
                             (ref->prim == got->prim || ties_allowed)));
     if (!hit_ok) c.fail(c.hit_mismatch, "closest_hit differs", ray);
     c.hits += ref ? 1 : 0;

@@ -36,7 +36,7 @@ Sphere ball(double x, double r) {
 struct Expected {
     double x;
     CrossingKind kind;
-    int leaf;
+    int element;
 };
 
 void check_crossings(const Shape& s, const Ray& line, const std::vector<Expected>& want) {
@@ -46,13 +46,13 @@ void check_crossings(const Shape& s, const Ray& line, const std::vector<Expected
         INFO("crossing " << i);
         CHECK_THAT(got[i].t, WithinAbs(want[i].x + 5.0, kExact));
         CHECK(got[i].kind == want[i].kind);
-        CHECK(got[i].leaf == want[i].leaf);
+        CHECK(got[i].element == want[i].element);
     }
 }
 
 Vec3 normal_at(const Shape& s, const Ray& ray, const Crossing& c) {
     Vec3 point, normal;
-    surface_at(s, ray.at(c.t), c.part, c.leaf, point, normal);
+    surface_at(s, ray.at(c.t), c.part, c.element, point, normal);
     return normal;
 }
 
@@ -67,7 +67,7 @@ TEST_CASE("csg: union, intersection and difference of two spheres on a line", "[
         auto hit = first_hit(u, Ray{Vec3{0.5, 0, 0}, Vec3{1, 0, 0}}, Range::forward());
         REQUIRE(hit);
         CHECK_THAT(hit->t, WithinAbs(1.5, kExact));
-        CHECK(hit->leaf == 1);
+        CHECK(hit->element == 1);
     }
     SECTION("intersection: the lens between x = 0 and x = 1") {
         check_crossings(make_csg(CsgOp::intersect, two), kAxis,
@@ -128,9 +128,9 @@ TEST_CASE("csg: the normal of a hit on a subtracted leaf is turned round", "[csg
     auto hit = first_hit(bitten, ray, Range::forward());
     REQUIRE(hit);
     CHECK_THAT(hit->t, WithinAbs(2.5, kExact));
-    CHECK(hit->leaf == 1);
+    CHECK(hit->element == 1);
     Vec3 point, normal;
-    surface_at(bitten, ray.at(hit->t), hit->part, hit->leaf, point, normal);
+    surface_at(bitten, ray.at(hit->t), hit->part, hit->element, point, normal);
     CHECK(glm::length(normal - Vec3{1, 0, 0}) <= kExact);  // out of the solid, at the ray
     CHECK(glm::length(point - Vec3{0.5, 0, 0}) <= kExact);
     // Without the leaf, the nearest surface is found.
@@ -166,7 +166,7 @@ TEST_CASE("csg: coincident faces leave no pieces and no inner face", "[csg]") {
         CrossingList x = along(make_csg(CsgOp::subtract, {whole, right}), through);
         REQUIRE(x.size() == 2);
         CHECK(x[1].t == 6.0);
-        CHECK(x[1].leaf == 1);
+        CHECK(x[1].element == 1);
     }
     SECTION("faces shared through a transform, met at random angles: no slivers") {
         // The right box as a scaled and moved copy of a bigger one: its face at x = 1 is
@@ -192,7 +192,7 @@ TEST_CASE("csg: touches are kept only on the result's boundary", "[csg]") {
         CrossingList x = along(make_csg(CsgOp::unite, {ball(0, 1), ball(5, 0.5)}), tangent);
         REQUIRE(x.size() == 1);
         CHECK(x[0].kind == K::touch);
-        CHECK(x[0].leaf == 0);
+        CHECK(x[0].element == 0);
         CHECK_FALSE(first_hit(make_csg(CsgOp::unite, {ball(0, 1)}), tangent, Range::forward()));
     }
     SECTION("a touch inside another child of a union is no boundary") {
@@ -208,7 +208,7 @@ TEST_CASE("csg: touches are kept only on the result's boundary", "[csg]") {
         REQUIRE(x.size() == 3);
         CHECK(x[0].kind == K::enter);
         CHECK(x[1].kind == K::touch);
-        CHECK(x[1].leaf == 1);
+        CHECK(x[1].element == 1);
         CHECK(x[2].kind == K::exit);
     }
 }
@@ -400,7 +400,7 @@ TEST_CASE("csg: random trees against a direct inside test", "[csg]") {
             auto hit = first_hit(r.csg, ray, range);
             bool ok =
                 hit.has_value() == (want != nullptr) &&
-                (!hit || (hit->t == want->t && hit->leaf == want->leaf && hit->part == want->part));
+                (!hit || (hit->t == want->t && hit->element == want->element && hit->part == want->part));
             if (!ok) fail(wrong_hit, "first_hit is not the first crossing in range", ray);
         }
     }
@@ -435,8 +435,8 @@ TEST_CASE("csg: a transformed CSG answers as its leaves moved one by one", "[csg
         if (!a) continue;
         ++hits;
         Vec3 pa, na, pb, nb;
-        surface_at(whole, ray.at(a->t), a->part, a->leaf, pa, na);
-        surface_at(leafwise, ray.at(b->t), b->part, b->leaf, pb, nb);
+        surface_at(whole, ray.at(a->t), a->part, a->element, pa, na);
+        surface_at(leafwise, ray.at(b->t), b->part, b->element, pb, nb);
         if (std::abs(a->t - b->t) > 1e-9 || glm::length(na - nb) > 1e-8) ++wrong;
     }
     CHECK(wrong == 0);

@@ -380,7 +380,7 @@ Tally run_case(Kind kind, int scale_index, bool far) {
         ++tally.samples;
 
         Vec3 point, normal;
-        surface_at(shape, ray.at(hit->t), hit->part, hit->leaf, point, normal);
+        surface_at(shape, ray.at(hit->t), hit->part, hit->element, point, normal);
         Vec3 facing = glm::dot(ray.dir, normal) < 0.0 ? normal : -normal;
         if (hit->part != Part::surface) ++tally.from_caps;
 

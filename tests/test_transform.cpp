@@ -71,8 +71,8 @@ Agreement agree(const Shape& placed, const Shape& plain, const Vec3& centre, dou
         if (h1) {
             ++a.hits;
             Vec3 p1, n1, p2, n2;
-            surface_at(placed, ray.at(h1->t), h1->part, h1->leaf, p1, n1);
-            surface_at(plain, ray.at(h2->t), h2->part, h2->leaf, p2, n2);
+            surface_at(placed, ray.at(h1->t), h1->part, h1->element, p1, n1);
+            surface_at(plain, ray.at(h2->t), h2->part, h2->element, p2, n2);
             if (glm::length(p1 - p2) > tol || glm::length(n1 - n2) > kNormalAbs)
                 a.fail("surface_at differs", ray);
         }

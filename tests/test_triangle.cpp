@@ -6,9 +6,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -50,6 +52,15 @@ struct Mesh {
         const auto& i = faces[f];
         return Triangle{vertices[static_cast<size_t>(i[0])], vertices[static_cast<size_t>(i[1])],
                         vertices[static_cast<size_t>(i[2])]};
+    }
+    /// The same triangles as one TriangleMesh shape, with its own BVH.
+    TriangleMesh shape() const {
+        std::vector<std::array<Vec3, 3>> corners;
+        for (size_t f = 0; f < faces.size(); ++f) {
+            Triangle t = triangle(f);
+            corners.push_back({t.v0, t.v1, t.v2});
+        }
+        return make_triangle_mesh(corners, {});
     }
     /// Every edge once, as a pair of vertex indices (smaller first).
     std::vector<std::pair<int, int>> edges() const {
@@ -194,7 +205,7 @@ struct MeshTally {
 /// Checks one line against the closed convex mesh: after merging coincident crossings, an
 /// interior line enters once and exits once, where the face planes say; a grazing line
 /// changes sides nowhere. Either way the enters and exits alternate and balance.
-void check_line(const Mesh& m, const Ray& line, MeshTally& tally) {
+void check_line(const Mesh& m, const TriangleMesh& shape, const Ray& line, MeshTally& tally) {
     ++tally.lines;
     CrossingList raw = mesh_crossings(m, line);
     CrossingList ev = merged(raw);
@@ -237,9 +248,35 @@ void check_line(const Mesh& m, const Ray& line, MeshTally& tally) {
         }
         if (std::abs(in->t - t_in) > kSameT || std::abs(out->t - t_out) > kSameT)
             return fail("the chord is not where the face planes put it");
+        // The mesh shape answers both queries the same way: its crossings are merged already,
+        // and its nearest hit from outside is the entry.
+        CrossingList own;
+        crossings(shape, line, own);
+        if (own.size() != 2 || own[0].kind != CrossingKind::enter ||
+            own[1].kind != CrossingKind::exit || std::abs(own[0].t - t_in) > kSameT ||
+            std::abs(own[1].t - t_out) > kSameT)
+            return fail("the mesh shape's crossings are not one entry and one exit");
+        auto hit = first_hit(shape, line, Range::forward());
+        if (!hit || std::abs(hit->t - t_in) > kSameT)
+            return fail("the mesh shape's nearest hit is not the entry");
     } else if (len < 0.01 * kChordMin) {
         ++tally.grazing;
         if (!sides.empty()) return fail("a grazing line changes sides");
+        // The shape merges within its own, tighter tolerance: a graze may stay an entry and
+        // an exit a hair apart, but it must balance and hold (next to) nothing inside.
+        CrossingList own;
+        crossings(shape, line, own);
+        double inside = 0.0, entered = 0.0;
+        int depth = 0;
+        for (const Crossing& c : own) {
+            if (c.kind == CrossingKind::touch) continue;
+            if (c.kind == CrossingKind::enter && depth++ == 0) entered = c.t;
+            if (c.kind == CrossingKind::exit && --depth == 0) inside += c.t - entered;
+            if (depth < 0) return fail("the mesh shape exits a graze it never entered");
+        }
+        if (depth != 0) return fail("a grazing line enters the mesh shape and stays");
+        if (inside * glm::length(line.dir) > kChordMin)
+            return fail("a grazing line has a chord in the mesh shape");
     } else {
         ++tally.unjudged;
     }
@@ -258,6 +295,7 @@ Vec3 random_unit(std::mt19937_64& rng) {
 MeshTally shoot_at_edges_and_vertices(const Mesh& m, std::uint64_t seed, int directions) {
     std::mt19937_64 rng(seed);
     MeshTally tally;
+    const TriangleMesh shape = m.shape();
     for (auto [a, b] : m.edges()) {
         const Vec3& va = m.vertices[static_cast<size_t>(a)];
         const Vec3& vb = m.vertices[static_cast<size_t>(b)];
@@ -265,14 +303,14 @@ MeshTally shoot_at_edges_and_vertices(const Mesh& m, std::uint64_t seed, int dir
             Vec3 p = va + s * (vb - va);
             for (int k = 0; k < directions; ++k) {
                 Vec3 d = random_unit(rng);
-                check_line(m, Ray{p - 3.0 * d, d}, tally);
+                check_line(m, shape, Ray{p - 3.0 * d, d}, tally);
             }
         }
     }
     for (const Vec3& v : m.vertices)
         for (int k = 0; k < 2 * directions; ++k) {
             Vec3 d = random_unit(rng);
-            check_line(m, Ray{v - 3.0 * d, d}, tally);
+            check_line(m, shape, Ray{v - 3.0 * d, d}, tally);
         }
     return tally;
 }
@@ -550,4 +588,73 @@ TEST_CASE("triangle mesh: random rays through the cube's centre enter once and e
         passed += ok ? 1 : 0;
     }
     CHECK(passed == n);
+}
+
+TEST_CASE("triangle mesh: nearest-hit rays from inside aimed at edges and vertices never escape",
+          "[triangle]") {
+    // From the centre of a convex mesh, aimed exactly at a point of an edge or at a vertex: the
+    // point lies at t = 1, and the nearest hit must be there, in the mesh shape (its own BVH)
+    // and in the plain loop over its triangles.
+    for (const auto& [name, m, centre] : {std::tuple{"cube", unit_cube(), Vec3{0.5}},
+                                          std::tuple{"icosphere", icosphere(3), Vec3{0.0}}}) {
+        INFO(name);
+        const TriangleMesh shape = m.shape();
+        std::vector<Vec3> targets = m.vertices;
+        for (auto [a, b] : m.edges())
+            for (double s : {0.5, 0.25, 1.0 / 3.0})
+                targets.push_back(
+                    m.vertices[static_cast<size_t>(a)] +
+                    s * (m.vertices[static_cast<size_t>(b)] - m.vertices[static_cast<size_t>(a)]));
+        int escaped_shape = 0, escaped_loop = 0, wrong_t = 0;
+        for (const Vec3& p : targets) {
+            Ray ray{centre, p - centre};
+            auto hit = first_hit(shape, ray, Range::forward());
+            escaped_shape += hit ? 0 : 1;
+            if (hit && std::abs(hit->t - 1.0) > kSameT) ++wrong_t;
+            bool any = false;
+            for (size_t f = 0; f < m.faces.size(); ++f)
+                any = any || first_hit(m.triangle(f), ray, Range::forward()).has_value();
+            escaped_loop += any ? 0 : 1;
+        }
+        INFO(targets.size() << " rays");
+        CHECK(escaped_shape == 0);
+        CHECK(escaped_loop == 0);
+        CHECK(wrong_t == 0);
+        CHECK(targets.size() > 20);
+    }
+}
+
+TEST_CASE("triangle mesh: the shape's BVH gives the plain loop's nearest hit", "[triangle]") {
+    Mesh m = icosphere(3);
+    const TriangleMesh shape = m.shape();
+    REQUIRE(shape.geometry->corners.size() == m.faces.size());
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    int hits = 0;
+    for (int i = 0; i < 5000; ++i) {
+        Ray ray{Vec3{u(rng), u(rng), u(rng)}, random_unit(rng)};
+        std::optional<double> best;
+        for (size_t f = 0; f < m.faces.size(); ++f)
+            if (auto h = first_hit(m.triangle(f), ray, Range::forward()))
+                if (!best || h->t < *best) best = h->t;
+        auto got = first_hit(shape, ray, Range::forward());
+        REQUIRE(got.has_value() == best.has_value());
+        if (!got) continue;
+        ++hits;
+        CHECK(got->t == *best);
+        // The element names the triangle that was hit, and shading finds its plane there.
+        Vec3 point, normal;
+        surface_at(shape, ray.at(got->t), got->part, got->element, point, normal);
+        CHECK(glm::length(point - ray.at(got->t)) < 1e-12);
+    }
+    CHECK(hits > 1000);
+}
+
+TEST_CASE("triangle mesh: an empty mesh meets nothing", "[triangle]") {
+    TriangleMesh empty = make_triangle_mesh({}, {});
+    CHECK_FALSE(first_hit(empty, Ray{Vec3{0.0}, Vec3{1.0, 0.0, 0.0}}, Range::forward()));
+    CrossingList out;
+    crossings(empty, Ray{Vec3{0.0}, Vec3{1.0, 0.0, 0.0}}, out);
+    CHECK(out.empty());
+    CHECK(bounds(empty).empty());
 }

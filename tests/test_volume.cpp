@@ -466,7 +466,8 @@ TEST_CASE("volume: meshes, with the divergence theorem beside the ray cast", "[v
                                 "mesh \"brick\" { file \"cube.stl\"  scale 2 1 0.5  rotate 0 1 0 30"
                                 "  translate 5 0 0  material \"m\" }\n";
         Scene s = load_scene(scene, nullptr, false);
-        REQUIRE(s.primitives.size() == 12);
+        REQUIRE(s.primitives.size() == 1);
+        CHECK(std::holds_alternative<TriangleMesh>(s.primitives[0].shape));
         CHECK(s.primitives[0].name == "brick");
         VolumeReport r = measure_volume(s, VolumeRequest{});
         CHECK(std::abs(r.volume - 1.0) <= 1e-5);

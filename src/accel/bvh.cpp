@@ -1,4 +1,4 @@
-// Building the BVH: binned surface area heuristic, flattened depth first.
+// Building BVHs: binned surface area heuristic, flattened depth first, packed in pairs.
 #include "accel/bvh.h"
 
 #include <algorithm>
@@ -31,7 +31,7 @@ double surface_area(const Bounds& b) {
 
 struct Builder {
     std::vector<Item>& items;
-    Bvh& bvh;
+    BvhTree& bvh;
 
     int make_leaf(int node, size_t begin, size_t end) {
         BvhNode& n = bvh.nodes[static_cast<size_t>(node)];
@@ -143,7 +143,7 @@ struct Builder {
 };
 
 /// Packs the subtree under interior node `n` into Bvh::pairs; returns its index there.
-std::int32_t pack(Bvh& bvh, std::int32_t n) {
+std::int32_t pack(BvhTree& bvh, std::int32_t n) {
     auto slot = static_cast<std::int32_t>(bvh.pairs.size());
     bvh.pairs.emplace_back();
     const BvhNode& node = bvh.nodes[static_cast<size_t>(n)];
@@ -167,13 +167,13 @@ std::int32_t pack(Bvh& bvh, std::int32_t n) {
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Primitive>& primitives) {
+BvhTree build_bvh(std::span<const Bounds> boxes) {
     auto start = std::chrono::steady_clock::now();
-    Bvh bvh;
+    BvhTree bvh;
     std::vector<Item> items;
-    items.reserve(primitives.size());
-    for (size_t i = 0; i < primitives.size(); ++i) {
-        Bounds b = bounds(primitives[i].shape);
+    items.reserve(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) {
+        const Bounds& b = boxes[i];
         if (b.finite() && !b.empty())
             items.push_back({b, b.center(), static_cast<std::int32_t>(i)});
         else
@@ -188,10 +188,21 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
             bvh.pairs.reserve(bvh.nodes.size() / 2);
             pack(bvh, 0);
         }
-        bvh.shapes.reserve(bvh.order.size());
-        for (std::int32_t i : bvh.order)
-            bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     }
+    bvh.build_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return bvh;
+}
+
+Bvh build_bvh(const std::vector<Primitive>& primitives) {
+    auto start = std::chrono::steady_clock::now();
+    std::vector<Bounds> boxes;
+    boxes.reserve(primitives.size());
+    for (const Primitive& p : primitives) boxes.push_back(bounds(p.shape));
+    Bvh bvh;
+    static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes));
+    bvh.shapes.reserve(bvh.order.size());
+    for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     bvh.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return bvh;

@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <limits>
 
-#include "accel/bvh.h"
+#include "accel/bvh_tree.h"
 #include "core/range.h"
 #include "core/ray.h"
 
@@ -113,7 +113,7 @@ struct RayPairTest {
 /// The walk below the root, for rays that start at t >= 0 (kForward) or not, nearer child
 /// first (kOrdered, for the nearest hit) or in any order (shadow rays, crossings).
 template <bool kForward, bool kOrdered, class Visit>
-void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const Range& range,
+void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, const Range& range,
                     Visit&& visit) {
     RayPairTest pair_test(test);
     // An entry is a pair of children to test (count 0) or a leaf to visit, with the distance
@@ -149,12 +149,12 @@ void traverse_pairs(const Bvh& bvh, const RayBoxTest& test, double t_root, const
 }
 
 /// Visits every leaf whose box the ray meets within `range`. `visit(first, count)` gets a
-/// leaf's slice of Bvh::order and returns false to stop the walk. `range` is re-read at every
+/// leaf's slice of BvhTree::order and returns false to stop the walk. `range` is re-read at every
 /// step, so a visitor that shrinks range.hi prunes the rest. kOrdered visits nearer children
 /// first, which is what lets a nearest-hit search prune early; without it (shadow rays, all
 /// crossings) the order is the tree's, and a little cheaper.
 template <bool kOrdered = true, class Visit>
-void traverse(const Bvh& bvh, const Ray& ray, const Range& range, Visit&& visit) {
+void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& visit) {
     if (bvh.nodes.empty()) return;
     RayBoxTest test(ray);
     double t_root;

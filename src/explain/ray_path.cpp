@@ -15,10 +15,8 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
     CrossingList all;
     all_crossings(scene, &bvh, ray, all);
     std::vector<bool> surface(scene.primitives.size());
-    for (size_t i = 0; i < scene.primitives.size(); ++i) {
-        const Shape& s = untransformed(scene.primitives[i].shape);
-        surface[i] = std::holds_alternative<Triangle>(s) || std::holds_alternative<Polygon>(s);
-    }
+    for (size_t i = 0; i < scene.primitives.size(); ++i)
+        surface[i] = is_bare_surface(scene.primitives[i].shape);
     LineSegments line;
     inside_segments(all, rule, surface, line);
     path.starts_inside = line.origin_inside;
@@ -37,7 +35,7 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
             hit.t = c.t;
             hit.prim = c.prim;
             hit.part = c.part;
-            hit.leaf = c.leaf;
+            hit.element = c.element;
             SurfacePoint sp = surface_point(scene, ray, hit);
             e.point = sp.point;
             e.normal = sp.normal;

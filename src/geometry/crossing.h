@@ -22,10 +22,10 @@ struct Crossing {
     double t = 0.0;
     CrossingKind kind = CrossingKind::touch;
     Part part = Part::surface;
-    std::int16_t leaf = -1;  ///< the CSG leaf it lies on, as Hit::leaf (here to keep 16 bytes)
-    int prim = -1;           ///< set by the scene-level query
+    std::int32_t element = -1;  ///< the CSG leaf or mesh triangle it lies on, as Hit::element
+    int prim = -1;              ///< set by the scene-level query
 };
-static_assert(sizeof(Crossing) <= 16, "volume mode sorts millions of crossings");
+static_assert(sizeof(Crossing) <= 24, "volume mode sorts millions of crossings");
 
 /// Crossings are appended to a caller-owned list, so tight loops reuse one allocation.
 /// Each shape appends its own crossings in increasing t.

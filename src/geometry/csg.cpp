@@ -78,7 +78,7 @@ void walk(const CsgTree& tree, const Ray& line, Emit&& emit) {
         size_t first = s.events.size();
         crossings(tree.leaves[i], line, s.events);
         for (size_t k = first; k < s.events.size(); ++k)
-            s.events[k].leaf = static_cast<std::int16_t>(i);
+            s.events[k].element = static_cast<std::int32_t>(i);
     }
     sort_by_t(s.events);
     s.inside.assign(tree.leaves.size(), 0);
@@ -98,7 +98,7 @@ void walk(const CsgTree& tree, const Ray& line, Emit&& emit) {
         while (end < ev.size() && same_place(ev[end - 1].t, ev[end].t)) ++end;
         for (size_t k = i; k < end; ++k) {
             if (ev[k].kind != CrossingKind::touch)
-                inside[ev[k].leaf] = ev[k].kind == CrossingKind::enter ? 1 : 0;
+                inside[ev[k].element] = ev[k].kind == CrossingKind::enter ? 1 : 0;
         }
         bool now = inside_node(tree, 0, inside);
         const Crossing* at = nullptr;
@@ -109,7 +109,7 @@ void walk(const CsgTree& tree, const Ray& line, Emit&& emit) {
                 const Crossing& c = ev[k];
                 if (c.kind == CrossingKind::touch) continue;
                 bool inwards =
-                    (c.kind == CrossingKind::enter) != tree.flipped[static_cast<size_t>(c.leaf)];
+                    (c.kind == CrossingKind::enter) != tree.flipped[static_cast<size_t>(c.element)];
                 if (inwards == now) at = &c;
             }
             for (size_t k = i; k < end && !at; ++k)
@@ -121,9 +121,9 @@ void walk(const CsgTree& tree, const Ray& line, Emit&& emit) {
             for (size_t k = i; k < end && !at; ++k) {
                 const Crossing& c = ev[k];
                 if (c.kind != CrossingKind::touch) continue;
-                inside[c.leaf] ^= 1;
+                inside[c.element] ^= 1;
                 if (inside_node(tree, 0, inside) != state) at = &c;
-                inside[c.leaf] ^= 1;
+                inside[c.element] ^= 1;
             }
         }
         i = end;
@@ -189,7 +189,7 @@ std::optional<Hit> first_hit(const Csg& csg, const Ray& ray, Range range) {
     walk(*csg.tree, ray, [&](const Crossing& c) {
         if (c.t >= range.hi) return false;
         if (c.kind == CrossingKind::touch || !range.surrounds(c.t)) return true;
-        hit = Hit{c.t, -1, c.part, c.leaf};
+        hit = Hit{c.t, -1, c.part, c.element};
         return false;
     });
     return hit;

@@ -25,10 +25,10 @@ struct Hit {
     double t = 0.0;
     int prim = -1;  ///< index into Scene::primitives; set by the scene-level query
     Part part = Part::surface;
-    /// The leaf of a CSG solid the hit lies on (index into CsgTree::leaves), -1 for every
-    /// other shape. 16 bits keep the record at 16 bytes; the builder limits the leaf count.
-    std::int16_t leaf = -1;
+    /// Which element of a compound shape the hit lies on: the leaf of a CSG solid (index into
+    /// CsgTree::leaves) or the triangle of a mesh (TriangleMesh); -1 for every other shape.
+    std::int32_t element = -1;
 };
-static_assert(sizeof(Hit) <= 16, "the nearest-hit search copies Hits in its inner loop");
+static_assert(sizeof(Hit) <= 24, "the nearest-hit search copies Hits in its inner loop");
 
 }  // namespace strahl

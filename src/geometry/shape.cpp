@@ -4,7 +4,8 @@
 namespace strahl {
 
 // The BVH keeps shapes in an array: the composite shapes must not make the variant bigger.
-static_assert(sizeof(Transformed) <= sizeof(Cone) && sizeof(Csg) <= sizeof(Cone));
+static_assert(sizeof(Transformed) <= sizeof(Cone) && sizeof(Csg) <= sizeof(Cone) &&
+              sizeof(TriangleMesh) <= sizeof(Cone));
 
 namespace {
 template <class... Fs>
@@ -22,6 +23,7 @@ bool is_solid(const Shape& shape) {
                           [](const Cone& c) { return c.capped; },
                           [](const Plane&) { return true; },
                           [](const Triangle&) { return false; },
+                          [](const TriangleMesh&) { return false; },
                           [](const Polygon&) { return false; },
                           [](const Box&) { return true; },
                           [](const Torus&) { return true; },
@@ -31,7 +33,18 @@ bool is_solid(const Shape& shape) {
                       shape);
 }
 
-Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal) {
+bool is_bare_surface(const Shape& shape) {
+    const Shape& s = untransformed(shape);
+    return std::holds_alternative<Triangle>(s) || std::holds_alternative<TriangleMesh>(s) ||
+           std::holds_alternative<Polygon>(s);
+}
+
+Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal, int element) {
+    if (const auto* mesh = std::get_if<TriangleMesh>(&shape);
+        mesh && !mesh->geometry->normals.empty()) {
+        Vec3 n = strahl::shading_normal(*mesh, point, element);
+        return glm::dot(n, normal) < 0.0 ? -n : n;
+    }
     const auto* placed = std::get_if<Transformed>(&shape);
     const Shape& local = placed ? *placed->shape : shape;
     if (const auto* tri = std::get_if<Triangle>(&local); tri && tri->has_normals) {
@@ -52,6 +65,7 @@ const char* shape_name(const Shape& shape) {
                           [](const Cone&) { return "cone"; },
                           [](const Plane&) { return "plane"; },
                           [](const Triangle&) { return "triangle"; },
+                          [](const TriangleMesh&) { return "mesh"; },
                           [](const Polygon&) { return "polygon"; },
                           [](const Box&) { return "box"; },
                           [](const Torus&) { return "torus"; },

@@ -17,6 +17,7 @@
 #include "geometry/torus.h"
 #include "geometry/transformed.h"
 #include "geometry/triangle.h"
+#include "geometry/triangle_mesh.h"
 
 namespace strahl {
 
@@ -30,22 +31,25 @@ inline void crossings(const Shape& shape, const Ray& line, CrossingList& out) {
     std::visit([&](const auto& s) { crossings(s, line, out); }, shape);
 }
 
-/// The point moved onto the surface, and the outward unit normal there. `leaf` is the hit's or
-/// crossing's Hit::leaf: the CSG leaf it lies on (other shapes ignore it).
-inline void surface_at(const Shape& shape, const Vec3& p, Part part, int leaf, Vec3& point,
+/// The point moved onto the surface, and the outward unit normal there. `element` is the hit's
+/// or crossing's Hit::element: the CSG leaf or mesh triangle it lies on (other shapes ignore
+/// it).
+inline void surface_at(const Shape& shape, const Vec3& p, Part part, int element, Vec3& point,
                        Vec3& normal) {
     std::visit(
         [&](const auto& s) {
             using T = std::decay_t<decltype(s)>;
-            if constexpr (std::is_same_v<T, Csg> || std::is_same_v<T, Transformed>)
-                surface_at(s, p, part, leaf, point, normal);
+            if constexpr (std::is_same_v<T, Csg> || std::is_same_v<T, Transformed> ||
+                          std::is_same_v<T, TriangleMesh>)
+                surface_at(s, p, part, element, point, normal);
             else
                 surface_at(s, p, part, point, normal);
         },
         shape);
 }
 
-/// The same without a leaf: exact for every shape but CSG, where the nearest leaf is taken.
+/// The same without an element: exact for every shape but CSG and meshes, where the nearest
+/// leaf or triangle is taken.
 inline void surface_at(const Shape& shape, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
     surface_at(shape, p, part, -1, point, normal);
 }
@@ -56,9 +60,12 @@ inline Bounds bounds(const Shape& shape) {
 
 /// Whether the shape encloses a volume (a solid with an inside), as opposed to a bare surface.
 bool is_solid(const Shape& shape);
+/// Whether it is a bare oriented surface (triangle, mesh, polygon, moved or not): not a solid,
+/// but surfaces like it may close around a volume, which the winding of their crossings finds.
+bool is_bare_surface(const Shape& shape);
 /// The normal to shade with at a surface point: the outward normal, or for a triangle with
-/// vertex normals the interpolated one.
-Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal);
+/// vertex normals (alone or in a mesh: `element` as in surface_at) the interpolated one.
+Vec3 shading_normal(const Shape& shape, const Vec3& point, const Vec3& normal, int element = -1);
 /// The shape's keyword in the scene format ("sphere", "cylinder", "plane", "union", ...); a
 /// transformed shape has the name of the primitive it places.
 const char* shape_name(const Shape& shape);

@@ -12,6 +12,7 @@ struct Cylinder;
 struct Cone;
 struct Plane;
 struct Triangle;
+struct TriangleMesh;
 struct Polygon;
 struct Box;
 struct Torus;
@@ -19,6 +20,7 @@ struct Transformed;
 struct Csg;
 
 using Shape =
-    std::variant<Sphere, Cylinder, Cone, Plane, Triangle, Polygon, Box, Torus, Transformed, Csg>;
+    std::variant<Sphere, Cylinder, Cone, Plane, Triangle, TriangleMesh, Polygon, Box, Torus,
+                 Transformed, Csg>;
 
 }  // namespace strahl

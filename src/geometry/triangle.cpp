@@ -7,38 +7,6 @@ namespace strahl {
 
 namespace {
 
-struct TriangleHit {
-    double t;
-    double det;  ///< its sign says which side the ray comes from
-};
-
-/// Woop et al.: shear and scale space so the ray runs along +z from the origin, then decide
-/// inside/outside with 2D edge functions. The edge functions of two triangles sharing an edge
-/// are computed from the same numbers with opposite signs, which is what makes it watertight.
-std::optional<TriangleHit> intersect(const Triangle& tri, const Ray& ray) {
-    const Vec3& d = ray.dir;
-    Vec3 ad = glm::abs(d);
-    int kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
-    int kx = (kz + 1) % 3;
-    int ky = (kx + 1) % 3;
-    if (d[kz] < 0.0) std::swap(kx, ky);  // keep the winding direction
-    if (d[kz] == 0.0) return std::nullopt;
-    double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
-
-    Vec3 a = tri.v0 - ray.origin, b = tri.v1 - ray.origin, c = tri.v2 - ray.origin;
-    double ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
-    double bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
-    double cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
-    double u = cx * by - cy * bx;
-    double v = ax * cy - ay * cx;
-    double w = bx * ay - by * ax;
-    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return std::nullopt;
-    double det = u + v + w;
-    if (det == 0.0) return std::nullopt;  // edge-on: the line lies in the triangle's plane
-    double t_scaled = u * sz * a[kz] + v * sz * b[kz] + w * sz * c[kz];
-    return TriangleHit{t_scaled / det, det};
-}
-
 Vec3 geometric_normal(const Triangle& tri) {
     Vec3 n = glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
     double len = glm::length(n);
@@ -47,14 +15,52 @@ Vec3 geometric_normal(const Triangle& tri) {
 
 }  // namespace
 
+ShearedRay shear(const Ray& ray) {
+    const Vec3& d = ray.dir;
+    Vec3 ad = glm::abs(d);
+    ShearedRay r;
+    r.origin = ray.origin;
+    r.kz = ad.x > ad.y ? (ad.x > ad.z ? 0 : 2) : (ad.y > ad.z ? 1 : 2);
+    r.kx = (r.kz + 1) % 3;
+    r.ky = (r.kx + 1) % 3;
+    if (d[r.kz] < 0.0) std::swap(r.kx, r.ky);  // keep the winding direction
+    r.valid = d[r.kz] != 0.0;
+    if (!r.valid) return r;
+    r.sx = d[r.kx] / d[r.kz];
+    r.sy = d[r.ky] / d[r.kz];
+    r.sz = 1.0 / d[r.kz];
+    return r;
+}
+
+/// Woop et al.: in the sheared space, decide inside/outside with 2D edge functions. The edge
+/// functions of two triangles sharing an edge are computed from the same numbers with opposite
+/// signs, which is what makes it watertight.
+std::optional<TriangleHit> intersect(const ShearedRay& r, const Vec3& v0, const Vec3& v1,
+                                     const Vec3& v2) {
+    if (!r.valid) return std::nullopt;
+    const int kx = r.kx, ky = r.ky, kz = r.kz;
+    Vec3 a = v0 - r.origin, b = v1 - r.origin, c = v2 - r.origin;
+    double ax = a[kx] - r.sx * a[kz], ay = a[ky] - r.sy * a[kz];
+    double bx = b[kx] - r.sx * b[kz], by = b[ky] - r.sy * b[kz];
+    double cx = c[kx] - r.sx * c[kz], cy = c[ky] - r.sy * c[kz];
+    double u = cx * by - cy * bx;
+    double v = ax * cy - ay * cx;
+    double w = bx * ay - by * ax;
+    if ((u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0)) return std::nullopt;
+    double det = u + v + w;
+    if (det == 0.0) return std::nullopt;  // edge-on: the line lies in the triangle's plane
+    double t_scaled = u * r.sz * a[kz] + v * r.sz * b[kz] + w * r.sz * c[kz];
+    return TriangleHit{t_scaled / det, det};
+}
+
 std::optional<Hit> first_hit(const Triangle& tri, const Ray& ray, Range range) {
-    auto h = intersect(tri, ray);
+    auto h = intersect(shear(ray), tri.v0, tri.v1, tri.v2);
     if (!h || !range.surrounds(h->t)) return std::nullopt;
     return Hit{h->t, -1, Part::surface};
 }
 
 void crossings(const Triangle& tri, const Ray& line, CrossingList& out) {
-    auto h = intersect(tri, line);
+    auto h = intersect(shear(line), tri.v0, tri.v1, tri.v2);
     if (!h) return;
     // Counter-clockwise seen from outside: a line against the normal goes in.
     bool entering = glm::dot(line.dir, glm::cross(tri.v1 - tri.v0, tri.v2 - tri.v0)) < 0.0;

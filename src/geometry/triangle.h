@@ -19,6 +19,24 @@ struct Triangle {
     bool has_normals = false;
 };
 
+/// The ray sheared and scaled so that it runs along +z from the origin, the first step of the
+/// watertight test below. Computed once per ray, it is shared by every triangle of a mesh.
+struct ShearedRay {
+    Vec3 origin;
+    int kx = 0, ky = 1, kz = 2;  ///< kz: the direction's largest axis
+    double sx = 0.0, sy = 0.0, sz = 0.0;
+    bool valid = false;  ///< false for a zero direction, which meets nothing
+};
+ShearedRay shear(const Ray& ray);
+
+struct TriangleHit {
+    double t;
+    double det;  ///< its sign says which side the ray comes from (negative: against the normal)
+};
+/// The watertight test against the triangle (v0, v1, v2), counter-clockwise from outside.
+std::optional<TriangleHit> intersect(const ShearedRay& ray, const Vec3& v0, const Vec3& v1,
+                                     const Vec3& v2);
+
 /// Watertight ray–triangle intersection (Woop, Benthin and Wald, "Watertight Ray/Triangle
 /// Intersection", JCGT 2013): a ray through an edge or a vertex shared by two triangles hits at
 /// least one of them, never slipping through the crack between.

@@ -15,8 +15,7 @@ MapSolids map_solids(const Scene& scene) {
     MapSolids solids;
     solids.scene.source = scene.source;
     for (const Primitive& p : scene.primitives) {
-        bool is_surface =
-            std::holds_alternative<Triangle>(p.shape) || std::holds_alternative<Polygon>(p.shape);
+        bool is_surface = is_bare_surface(p.shape);
         if (std::holds_alternative<Plane>(p.shape) || !bounds(p.shape).finite()) continue;
         if (!is_surface && !is_solid(p.shape)) continue;
         solids.scene.primitives.push_back(p);

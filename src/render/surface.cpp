@@ -8,11 +8,11 @@ SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
     SurfacePoint sp;
     sp.prim = hit.prim;
     sp.material = prim.material;
-    surface_at(prim.shape, ray.at(hit.t), hit.part, hit.leaf, sp.point, sp.normal);
+    surface_at(prim.shape, ray.at(hit.t), hit.part, hit.element, sp.point, sp.normal);
     // RTIOW's set_face_normal: settle inside/outside once, here, for shading and refraction.
     sp.front_face = glm::dot(ray.dir, sp.normal) < 0.0;
     sp.facing = sp.front_face ? sp.normal : -sp.normal;
-    Vec3 smooth = shading_normal(prim.shape, sp.point, sp.normal);
+    Vec3 smooth = shading_normal(prim.shape, sp.point, sp.normal, hit.element);
     sp.shading = sp.front_face ? smooth : -smooth;
     return sp;
 }

@@ -70,37 +70,28 @@ void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement) {
     if (placement.smooth_degrees) corner_normals = smooth_normals(mesh, *placement.smooth_degrees);
     const bool file_normals = !placement.smooth_degrees && !mesh.normals.empty();
 
+    std::vector<std::array<Vec3, 3>> corners(mesh.triangles.size());
+    for (size_t f = 0; f < mesh.triangles.size(); ++f)
+        for (size_t k = 0; k < 3; ++k)
+            corners[f][k] = mesh.positions[static_cast<size_t>(mesh.triangles[f][k])];
+    if (file_normals) {
+        corner_normals.resize(mesh.triangles.size());
+        for (size_t f = 0; f < mesh.triangles.size(); ++f)
+            for (size_t k = 0; k < 3; ++k)
+                corner_normals[f][k] = mesh.normals[static_cast<size_t>(mesh.triangles[f][k])];
+    }
+
     MeshInfo info;
     info.name = placement.name;
     info.file = mesh.source;
     info.loc = placement.loc;
-    info.first_primitive = scene.primitives.size();
-    scene.primitives.reserve(scene.primitives.size() + mesh.triangles.size());
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-        const auto& t = mesh.triangles[f];
-        Triangle tri;
-        tri.v0 = mesh.positions[static_cast<size_t>(t[0])];
-        tri.v1 = mesh.positions[static_cast<size_t>(t[1])];
-        tri.v2 = mesh.positions[static_cast<size_t>(t[2])];
-        if (!corner_normals.empty()) {
-            tri.n0 = corner_normals[f][0];
-            tri.n1 = corner_normals[f][1];
-            tri.n2 = corner_normals[f][2];
-            tri.has_normals = tri.n0 != Vec3{0.0} && tri.n1 != Vec3{0.0} && tri.n2 != Vec3{0.0};
-        } else if (file_normals) {
-            tri.n0 = mesh.normals[static_cast<size_t>(t[0])];
-            tri.n1 = mesh.normals[static_cast<size_t>(t[1])];
-            tri.n2 = mesh.normals[static_cast<size_t>(t[2])];
-            tri.has_normals = true;
-        }
-        Primitive p;
-        p.shape = tri;
-        p.material = placement.material;
-        p.name = placement.name;
-        p.loc = placement.loc;
-        scene.primitives.push_back(std::move(p));
-    }
-    info.count = mesh.triangles.size();
+    info.primitive = scene.primitives.size();
+    Primitive p;
+    p.shape = make_triangle_mesh(corners, corner_normals);
+    p.material = placement.material;
+    p.name = placement.name;
+    p.loc = placement.loc;
+    scene.primitives.push_back(std::move(p));
     mesh.normals.clear();
     info.mesh = std::move(mesh);
     scene.meshes.push_back(std::move(info));

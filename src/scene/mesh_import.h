@@ -22,8 +22,8 @@ struct MeshPlacement {
     std::optional<double> smooth_degrees;
 };
 
-/// Appends the mesh's triangles to the scene as Triangle primitives and records the mesh (in
-/// world coordinates) in scene.meshes, for volume mode's checks.
+/// Appends the mesh to the scene as one TriangleMesh primitive and records the mesh (in world
+/// coordinates) in scene.meshes, for volume mode's checks.
 void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement);
 
 /// A scene of one mesh file (.obj .stl .ply .off): the mesh in a neutral material, a camera

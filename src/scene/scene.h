@@ -81,15 +81,14 @@ struct Primitive {
     SourceLoc loc;     ///< where the shape was defined
 };
 
-/// A mesh placed in the scene: its triangles are primitives [first_primitive, + count), and the
-/// mesh itself (in world coordinates, welded or not as the file was) is kept for volume mode's
-/// checks: the divergence theorem and the open or inconsistent edges.
+/// A mesh placed in the scene: one primitive (a TriangleMesh shape), and the mesh itself (in
+/// world coordinates, welded or not as the file was), kept for volume mode's checks: the
+/// divergence theorem and the open or inconsistent edges.
 struct MeshInfo {
     std::string name;
     std::string file;
     SourceLoc loc;
-    size_t first_primitive = 0;
-    size_t count = 0;
+    size_t primitive = 0;  ///< index into Scene::primitives
     Mesh mesh;
 };
 

@@ -32,8 +32,7 @@ Selection select_solids(const Scene& scene) {
     sel.scene.source = scene.source;
     for (const Primitive& p : scene.primitives) {
         const Shape& base = untransformed(p.shape);  // a moved plane is still a plane
-        bool is_surface =
-            std::holds_alternative<Triangle>(base) || std::holds_alternative<Polygon>(base);
+        bool is_surface = is_bare_surface(p.shape);
         if (std::holds_alternative<Plane>(base)) {
             sel.notes.push_back(
                 fmt::format("left out the plane {}: a half-space has no finite volume", label(p)));
@@ -263,7 +262,7 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         MeshTopology topo = analyse_topology(m.mesh);
         MeshCheck c;
         c.label = m.name.empty() ? m.file : fmt::format("'{}' ({})", m.name, m.file);
-        c.triangles = m.count;
+        c.triangles = m.mesh.triangles.size();
         c.divergence_volume = divergence_volume(m.mesh);
         c.open_edges = topo.open_edges;
         c.inconsistent_edges = topo.inconsistent_edges;

@@ -68,10 +68,20 @@ VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& d
     v.forward = glm::normalize(dir);
     frame(v.forward, v.right, v.up);
     // The window's extent along right and up: per solid the projection of its box, cut down
-    // by that of its bounding sphere (both bound it), then the union over the solids.
+    // by that of its bounding sphere (both bound it), then the union over the solids. A mesh's
+    // extent is exact: that of its vertices.
     Vec2 lo{kInfinity}, hi{-kInfinity};
     for (const Primitive& p : solids) {
         Vec2 plo{kInfinity}, phi{-kInfinity};
+        if (const auto* mesh = std::get_if<TriangleMesh>(&p.shape)) {
+            for (const auto& tri : mesh->geometry->corners)
+                for (const Vec3& c : tri) {
+                    Vec2 q{glm::dot(c, v.right), glm::dot(c, v.up)};
+                    lo = glm::min(lo, q);
+                    hi = glm::max(hi, q);
+                }
+            continue;
+        }
         for (const Vec3& c : corners(bounds(p.shape))) {
             Vec2 q{glm::dot(c, v.right), glm::dot(c, v.up)};
             plo = glm::min(plo, q);

@@ -1,0 +1,49 @@
+// A bounding volume hierarchy over boxes, built with the surface area heuristic, flattened
+// and packed in pairs of children for traversal (accel/bvh_traversal.h). The scene's BVH
+// (accel/bvh.h) and each triangle mesh (geometry/triangle_mesh.h) are one of these.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "geometry/bounds.h"
+
+namespace strahl {
+
+/// One node of the flattened tree. An interior node's first child follows it in the array;
+/// `offset` is the index of the second. A leaf holds `count` > 0 primitives starting at
+/// `offset` in BvhTree::order.
+struct BvhNode {
+    Bounds box;
+    std::int32_t offset = 0;
+    std::uint16_t count = 0;
+};
+
+/// The same tree packed for traversal: one entry per interior node, holding its two children's
+/// boxes side by side ([axis][child]), so a pair of SIMD lanes tests both children at once.
+struct BvhPair {
+    double lo[3][2];
+    double hi[3][2];
+    std::int32_t index[2];   ///< an interior child's BvhPair, or a leaf's first slot in order
+    std::uint16_t count[2];  ///< 0 for an interior child, else the leaf's primitive count
+};
+
+struct BvhTree {
+    /// nodes[0] is the root (empty: no bounded primitive). Traversal reads only the root and
+    /// `pairs`, so the rest may be dropped once built (a mesh does, to save memory).
+    std::vector<BvhNode> nodes;
+    std::vector<BvhPair> pairs;           ///< pairs[0] holds the root's children (if any)
+    std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
+    std::vector<std::int32_t> unbounded;  ///< primitives outside the tree
+    double build_seconds = 0.0;
+    int depth = 0;  ///< longest root-to-leaf path (1 for a lone leaf)
+};
+
+/// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
+/// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
+BvhTree build_bvh(std::span<const Bounds> boxes);
+
+inline constexpr int kMaxLeafSize = 4;
+
+}  // namespace strahl

@@ -1,0 +1,152 @@
+// The mesh shape: building its BVH, and the two queries answered through it.
+#include "geometry/triangle_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "accel/bvh_traversal.h"
+#include "core/numeric.h"
+
+namespace strahl {
+
+TriangleMesh make_triangle_mesh(const std::vector<std::array<Vec3, 3>>& corners,
+                                const std::vector<std::array<Vec3, 3>>& normals) {
+    auto g = std::make_shared<MeshGeometry>();
+    std::vector<Bounds> boxes(corners.size());
+    for (size_t i = 0; i < corners.size(); ++i)
+        for (const Vec3& v : corners[i]) boxes[i].expand(v);
+    BvhTree tree = build_bvh(boxes);
+    // Degenerate triangles have boxes too (a point is not empty), so none are left out; a
+    // non-finite corner would be, and the readers refuse those.
+    g->corners.reserve(tree.order.size());
+    g->input_index = tree.order;
+    for (std::int32_t i : tree.order) {
+        g->corners.push_back(corners[static_cast<size_t>(i)]);
+        if (!normals.empty()) g->normals.push_back(normals[static_cast<size_t>(i)]);
+        g->box.expand(boxes[static_cast<size_t>(i)]);
+    }
+    // The leaves now index the reordered corners directly.
+    for (size_t k = 0; k < tree.order.size(); ++k) tree.order[k] = static_cast<std::int32_t>(k);
+    tree.unbounded.clear();
+    tree.nodes.resize(std::min<size_t>(tree.nodes.size(), 1));
+    tree.nodes.shrink_to_fit();
+    g->bvh = std::move(tree);
+    return TriangleMesh{std::move(g)};
+}
+
+std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range range) {
+    const MeshGeometry& g = *mesh.geometry;
+    const ShearedRay sheared = shear(ray);
+    std::optional<Hit> best;
+    traverse<true>(g.bvh, ray, range, [&](std::int32_t first, int count) {
+        for (std::int32_t k = first; k < first + count; ++k) {
+            const auto& c = g.corners[static_cast<size_t>(k)];
+            auto h = intersect(sheared, c[0], c[1], c[2]);
+            if (h && range.surrounds(h->t)) {
+                range.hi = h->t;
+                best = Hit{h->t, -1, Part::surface, k};
+            }
+        }
+        return true;
+    });
+    return best;
+}
+
+void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
+    const MeshGeometry& g = *mesh.geometry;
+    const ShearedRay sheared = shear(line);
+    const size_t first_new = out.size();
+    traverse<false>(g.bvh, line, Range::universe(), [&](std::int32_t first, int count) {
+        for (std::int32_t k = first; k < first + count; ++k) {
+            const auto& c = g.corners[static_cast<size_t>(k)];
+            if (auto h = intersect(sheared, c[0], c[1], c[2])) {
+                // As for a lone triangle: a line against the normal goes in.
+                bool entering = glm::dot(line.dir, glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0;
+                out.push_back(
+                    {h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface, k});
+            }
+        }
+        return true;
+    });
+    auto mine = out.begin() + static_cast<std::ptrdiff_t>(first_new);
+    std::sort(mine, out.end(), [](const Crossing& a, const Crossing& b) {
+        return a.t < b.t || (a.t == b.t && a.element < b.element);
+    });
+    // Take crossings at one distance together (each within the tolerance of the one before):
+    // one kind only is one crossing reported by several triangles; both kinds is a line
+    // grazing an edge or a vertex. (A line through a saddle vertex would cross there with
+    // both kinds around it; a lattice of rays meets a vertex exactly with probability zero.)
+    size_t write = first_new;
+    for (size_t i = first_new; i < out.size();) {
+        size_t j = i + 1;
+        bool mixed = false;
+        while (j < out.size() &&
+               out[j].t - out[j - 1].t <= kSameCrossingRel * (1.0 + std::abs(out[j].t))) {
+            mixed = mixed || out[j].kind != out[i].kind;
+            ++j;
+        }
+        Crossing c = out[i];
+        if (mixed) c.kind = CrossingKind::touch;
+        out[write++] = c;
+        i = j;
+    }
+    out.resize(write);
+}
+
+Triangle triangle_of(const TriangleMesh& mesh, int element) {
+    const MeshGeometry& g = *mesh.geometry;
+    const auto k = static_cast<size_t>(element);
+    Triangle tri;
+    tri.v0 = g.corners[k][0];
+    tri.v1 = g.corners[k][1];
+    tri.v2 = g.corners[k][2];
+    if (!g.normals.empty()) {
+        tri.n0 = g.normals[k][0];
+        tri.n1 = g.normals[k][1];
+        tri.n2 = g.normals[k][2];
+        tri.has_normals = tri.n0 != Vec3{0.0} && tri.n1 != Vec3{0.0} && tri.n2 != Vec3{0.0};
+    }
+    return tri;
+}
+
+namespace {
+
+/// The triangle nearest p, by a plain search: only the ray explainer asks without a triangle.
+int nearest_triangle(const MeshGeometry& g, const Vec3& p) {
+    int best = 0;
+    double best_d = kInfinity;
+    for (size_t k = 0; k < g.corners.size(); ++k) {
+        Triangle tri{g.corners[k][0], g.corners[k][1], g.corners[k][2]};
+        Vec3 q, n;
+        surface_at(tri, p, Part::surface, q, n);
+        // The distance to the plane, plus how far the foot lies outside the triangle.
+        Vec3 e0 = tri.v1 - tri.v0, e1 = tri.v2 - tri.v1, e2 = tri.v0 - tri.v2;
+        double outside = 0.0;
+        for (auto [a, e] : {std::pair{tri.v0, e0}, std::pair{tri.v1, e1}, std::pair{tri.v2, e2}})
+            outside = std::max(outside, -glm::dot(glm::cross(e, q - a), n) / glm::length(e));
+        double d = glm::length(q - p) + outside;
+        if (d < best_d) best_d = d, best = static_cast<int>(k);
+    }
+    return best;
+}
+
+}  // namespace
+
+void surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element, Vec3& point,
+                Vec3& normal) {
+    if (element < 0 || static_cast<size_t>(element) >= mesh.geometry->corners.size())
+        element = nearest_triangle(*mesh.geometry, p);
+    surface_at(triangle_of(mesh, element), p, part, point, normal);
+}
+
+Vec3 shading_normal(const TriangleMesh& mesh, const Vec3& p, int element) {
+    if (element < 0 || static_cast<size_t>(element) >= mesh.geometry->corners.size())
+        element = nearest_triangle(*mesh.geometry, p);
+    return shading_normal(triangle_of(mesh, element), p);
+}
+
+Bounds bounds(const TriangleMesh& mesh) {
+    return mesh.geometry->box;
+}
+
+}  // namespace strahl
