@@ -79,8 +79,9 @@ void check_golden(const std::string& name) {
 }
 
 // The scenes with a golden test; a scene file missing from this list fails the test below.
-const std::set<std::string> kGoldenScenes{"csg",        "cylinders", "exercise16", "orthographic",
-                                          "refraction", "shadows",   "showcase",   "whitted"};
+const std::set<std::string> kGoldenScenes{"csg",          "cylinders",  "exercise16",
+                                          "orthographic", "refraction", "shadows",
+                                          "showcase",     "showpiece",  "whitted"};
 
 }  // namespace
 
@@ -115,6 +116,9 @@ TEST_CASE("golden image: refraction", "[golden]") {
 }
 TEST_CASE("golden image: csg", "[golden]") {
     check_golden("csg");
+}
+TEST_CASE("golden image: showpiece", "[golden]") {
+    check_golden("showpiece");
 }
 
 TEST_CASE("a broken render is caught by the golden comparison", "[golden]") {
