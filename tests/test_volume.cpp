@@ -2,10 +2,12 @@
 // pixel solid angle, the fitted views, the guard rails, and reproducibility.
 #include <unistd.h>
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "accel/bvh.h"
 #include "core/diag.h"
@@ -475,4 +477,56 @@ TEST_CASE("volume: meshes, with the divergence theorem beside the ray cast", "[v
                        (5.0 + std::cos(kPi / 6) * 1.0 + std::sin(kPi / 6) * 0.25)) <= 1e-4);
     }
     fs::remove_all(dir);
+}
+
+TEST_CASE("volume: an NFF triangle soup that closes is measured like a mesh (SPD tetra)",
+          "[volume][mesh]") {
+    // SPD's tetra: a Sierpinski pyramid, closed tetrahedra touching at edges and corners,
+    // written as separate `p 3` polygons. Level L has 4^L tetrahedra of edge 2^-L, so their
+    // volume is (1/2)^L of the whole one's.
+    namespace fs = std::filesystem;
+    const Vec3 apex[4] = {Vec3{1, 1, 1}, Vec3{-1, -1, 1}, Vec3{-1, 1, -1}, Vec3{1, -1, -1}};
+    std::vector<std::array<Vec3, 4>> tets{{apex[0], apex[1], apex[2], apex[3]}};
+    const int levels = 3;
+    for (int l = 0; l < levels; ++l) {
+        std::vector<std::array<Vec3, 4>> finer;
+        for (const auto& t : tets)
+            for (int k = 0; k < 4; ++k) {
+                std::array<Vec3, 4> s;
+                for (int j = 0; j < 4; ++j) s[static_cast<size_t>(j)] = 0.5 * (t[k] + t[j]);
+                finer.push_back(s);
+            }
+        tets = std::move(finer);
+    }
+    std::ostringstream nff;
+    nff.precision(17);
+    nff << "v\nfrom 0 0 -8\nat 0 0 0\nup 0 1 0\nangle 30\nhither 1\nresolution 64 64\n"
+           "b 0 0 0\nl 5 5 -5\nf 1 0 0 1 0 0 0 0\n";
+    for (const auto& t : tets)
+        for (int skip = 0; skip < 4; ++skip) {
+            // The face without vertex `skip`, wound counter-clockwise seen from outside.
+            std::vector<Vec3> f;
+            for (int j = 0; j < 4; ++j)
+                if (j != skip) f.push_back(t[static_cast<size_t>(j)]);
+            Vec3 out = f[0] - t[static_cast<size_t>(skip)];
+            if (glm::dot(glm::cross(f[1] - f[0], f[2] - f[0]), out) < 0.0) std::swap(f[1], f[2]);
+            nff << "p 3\n";
+            for (const Vec3& v : f) nff << v.x << ' ' << v.y << ' ' << v.z << '\n';
+        }
+    fs::path path =
+        fs::temp_directory_path() / ("strahl-tetra-" + std::to_string(::getpid()) + ".nff");
+    std::ofstream(path) << nff.str();
+    Scene scene = load_scene(path.string());
+    fs::remove(path);
+    REQUIRE(scene.primitives.size() == 4 * tets.size());
+    const double whole = 8.0 / 3.0;  // the regular tetrahedron on alternate corners of [-1, 1]^3
+    const double exact = whole * std::pow(0.5, levels);
+    VolumeRequest req;
+    req.rays = 512;
+    VolumeReport r = measure_volume(scene, req);
+    INFO("volume " << r.volume << " exact " << exact);
+    CHECK(std::abs(r.volume - exact) <= 1e-5 * exact);
+    CHECK(r.open_rays == 0);
+    // Touching at edges and corners is no overlap: the union is the winding integral.
+    CHECK(std::abs(r.signed_volume - r.volume) <= 1e-9 * exact);
 }

@@ -205,6 +205,10 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     bvh.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // A mesh's own tree is built when the mesh is loaded; it is part of the build all the same.
+    for (const Primitive& p : primitives)
+        if (const auto* mesh = std::get_if<TriangleMesh>(&p.shape))
+            bvh.build_seconds += mesh->geometry->bvh.build_seconds;
     return bvh;
 }
 

@@ -15,6 +15,7 @@ struct Bvh : BvhTree {
 };
 
 /// Builds the hierarchy over the scene's primitives; BvhTree::order indexes Scene::primitives.
+/// Its build_seconds include the meshes' own trees, built when they were loaded.
 Bvh build_bvh(const std::vector<Primitive>& primitives);
 
 }  // namespace strahl

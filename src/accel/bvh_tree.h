@@ -40,10 +40,11 @@ struct BvhTree {
     int depth = 0;  ///< longest root-to-leaf path (1 for a lone leaf)
 };
 
+inline constexpr int kMaxLeafSize = 4;
+
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
 BvhTree build_bvh(std::span<const Bounds> boxes);
 
-inline constexpr int kMaxLeafSize = 4;
 
 }  // namespace strahl

@@ -56,7 +56,12 @@ void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
     const MeshGeometry& g = *mesh.geometry;
     const ShearedRay sheared = shear(line);
     const size_t first_new = out.size();
-    traverse<false>(g.bvh, line, Range::universe(), [&](std::int32_t first, int count) {
+    // Volume lines start outside the solids: where the mesh's box lies wholly ahead, the walk
+    // can use the cheaper forward slab test.
+    Range range = Range::universe();
+    if (double t_box; RayBoxTest(line).hits(g.box, -kInfinity, kInfinity, t_box) && t_box > 0.0)
+        range.lo = 0.0;
+    traverse<false>(g.bvh, line, range, [&](std::int32_t first, int count) {
         for (std::int32_t k = first; k < first + count; ++k) {
             const auto& c = g.corners[static_cast<size_t>(k)];
             if (auto h = intersect(sheared, c[0], c[1], c[2])) {
