@@ -2,6 +2,7 @@
 // transmission and line crossings must be identical on the SPD scenes and on random scenes of
 // every shape kind; plus degenerate builds and the tree's structural invariants.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,7 @@
 
 #include "accel/bvh.h"
 #include "geometry/shape.h"
+#include "mesh/generate.h"
 #include "random_geometry.h"
 #include "render/intersect.h"
 #include "scene/load.h"
@@ -224,9 +226,10 @@ void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
     ++c.rays;
     auto ref = closest_hit(scene, nullptr, ray, Range::forward());
     auto got = closest_hit(scene, &bvh, ray, Range::forward());
-    bool hit_ok = ref.has_value() == got.has_value() &&
-                  (!ref || (ref->t == got->t && ref->part == got->part && ref->element == got->element &&
-                            (ref->prim == got->prim || ties_allowed)));
+    bool hit_ok =
+        ref.has_value() == got.has_value() &&
+        (!ref || (ref->t == got->t && ref->part == got->part && ref->element == got->element &&
+                  (ref->prim == got->prim || ties_allowed)));
     if (!hit_ok) c.fail(c.hit_mismatch, "closest_hit differs", ray);
     c.hits += ref ? 1 : 0;
 
@@ -308,7 +311,7 @@ Scene random_scene(int count, std::uint64_t seed) {
         int material = static_cast<int>(uniform(rng, 0.0, 4.0));
         Vec3 c = point();
         Shape shape;
-        switch (i % 13) {
+        switch (i % 14) {
             case 0: shape = Sphere{c, size()}; break;
             case 1:
             case 2: {
@@ -383,6 +386,17 @@ Scene random_scene(int count, std::uint64_t seed) {
                     shape = transformed(make_csg(CsgOp::intersect, {Sphere{-h, r}, Sphere{h, r}}),
                                         translation(c) * scaling(Vec3{1.0, 0.6, 1.3}));
                 }
+                break;
+            }
+            case 13: {
+                // A closed mesh: one shape with a tree of its own.
+                Mesh ball = make_icosphere(2, size());
+                std::vector<std::array<Vec3, 3>> corners;
+                for (const auto& t : ball.triangles)
+                    corners.push_back({c + ball.positions[static_cast<size_t>(t[0])],
+                                       c + ball.positions[static_cast<size_t>(t[1])],
+                                       c + ball.positions[static_cast<size_t>(t[2])]});
+                shape = make_triangle_mesh(corners, {});
                 break;
             }
             default: {
@@ -611,4 +625,39 @@ TEST_CASE("bvh: the depth stays bounded for a pathological distribution", "[bvh]
     }
     check(c);
     CHECK(c.hits > 100);
+}
+
+TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
+    // Volume mode walks neighbouring lattice lines together (traverse_packet); every line must
+    // get exactly what it gets alone, meshes and unbounded primitives included.
+    Scene scene = random_scene(300, 4242);
+    Bvh bvh = build_bvh(scene.primitives);
+    std::mt19937_64 rng(99);
+    int differ = 0, crossed = 0;
+    for (int bundle = 0; bundle < 3000; ++bundle) {
+        const int n = 1 + bundle % kMaxPacket;
+        // Half the bundles are parallel neighbours (as in a lattice), half any lines at all.
+        Vec3 dir = random_unit(rng), side = glm::normalize(glm::cross(dir, random_unit(rng)));
+        Vec3 origin{uniform(rng, -12, 12), uniform(rng, -12, 12), uniform(rng, -12, 12)};
+        Ray lines[kMaxPacket];
+        for (int r = 0; r < n; ++r)
+            lines[r] =
+                bundle % 2 == 0
+                    ? Ray{origin + 0.01 * r * side, dir}
+                    : Ray{Vec3{uniform(rng, -12, 12), uniform(rng, -12, 12), uniform(rng, -12, 12)},
+                          random_unit(rng)};
+        CrossingList got[kMaxPacket];
+        CrossingList* out[kMaxPacket] = {&got[0], &got[1], &got[2], &got[3]};
+        all_crossings(scene, &bvh, lines, n, out);
+        for (int r = 0; r < n; ++r) {
+            CrossingList alone;
+            all_crossings(scene, &bvh, lines[r], alone);
+            bool equal = alone.size() == got[r].size() &&
+                         std::equal(alone.begin(), alone.end(), got[r].begin(), same);
+            differ += equal ? 0 : 1;
+            crossed += alone.size() > 2 ? 1 : 0;  // more than the plane's two
+        }
+    }
+    CHECK(differ == 0);
+    CHECK(crossed > 1000);
 }

@@ -169,4 +169,58 @@ void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& vi
         traverse_pairs<false, kOrdered>(bvh, test, t_root, range, visit);
 }
 
+/// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's
+/// neighbouring lattice lines, which meet nearly the same nodes. A node is entered while any
+/// line of `mask` meets its box, and `visit(first, count, mask)` gets each leaf with the lines
+/// that meet it: for every line exactly the leaves its own walk would reach, so the answers
+/// are the same, while the lines share the walk's loads, branches and stack.
+template <class Visit>
+void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask, Visit&& visit) {
+    if (bvh.nodes.empty() || mask == 0) return;
+    unsigned live = 0;
+    bool ahead = true;  // every line meets the root box at t > 0: the forward slab test will do
+    for (int r = 0; r < kMaxPacket; ++r) {
+        double t;
+        if ((mask >> r & 1u) && tests[r].hits(bvh.nodes[0].box, -kInfinity, kInfinity, t)) {
+            live |= 1u << r;
+            ahead = ahead && t > 0.0;
+        }
+    }
+    if (live == 0) return;
+    if (bvh.nodes[0].count > 0) {
+        visit(bvh.nodes[0].offset, bvh.nodes[0].count, live);
+        return;
+    }
+    const RayPairTest pair_tests[kMaxPacket] = {RayPairTest(tests[0]), RayPairTest(tests[1]),
+                                                RayPairTest(tests[2]), RayPairTest(tests[3])};
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        std::uint16_t mask;
+    };
+    Entry stack[256];
+    int top = 0;
+    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
+    const double lo = ahead ? 0.0 : -kInfinity;
+    while (top > 0) {
+        Entry e = stack[--top];
+        if (e.count > 0) {
+            visit(e.index, e.count, e.mask);
+            continue;
+        }
+        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
+        unsigned m[2] = {0, 0};
+        for (int r = 0; r < kMaxPacket; ++r) {
+            if (!(e.mask >> r & 1u)) continue;
+            double t[2];
+            int hit = ahead ? pair_tests[r].hits<true>(p, lo, kInfinity, t)
+                            : pair_tests[r].hits<false>(p, lo, kInfinity, t);
+            m[0] |= static_cast<unsigned>(hit & 1) << r;
+            m[1] |= static_cast<unsigned>(hit >> 1) << r;
+        }
+        for (int c = 1; c >= 0; --c)
+            if (m[c]) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(m[c])};
+    }
+}
+
 }  // namespace strahl

@@ -41,6 +41,8 @@ struct BvhTree {
 };
 
 inline constexpr int kMaxLeafSize = 4;
+/// Most lines a packet walk (traverse_packet in accel/bvh_traversal.h) takes at once.
+inline constexpr int kMaxPacket = 4;
 
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.

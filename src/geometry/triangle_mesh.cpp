@@ -52,35 +52,18 @@ std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range ran
     return best;
 }
 
-void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
-    const MeshGeometry& g = *mesh.geometry;
-    const ShearedRay sheared = shear(line);
-    const size_t first_new = out.size();
-    // Volume lines start outside the solids: where the mesh's box lies wholly ahead, the walk
-    // can use the cheaper forward slab test.
-    Range range = Range::universe();
-    if (double t_box; RayBoxTest(line).hits(g.box, -kInfinity, kInfinity, t_box) && t_box > 0.0)
-        range.lo = 0.0;
-    traverse<false>(g.bvh, line, range, [&](std::int32_t first, int count) {
-        for (std::int32_t k = first; k < first + count; ++k) {
-            const auto& c = g.corners[static_cast<size_t>(k)];
-            if (auto h = intersect(sheared, c[0], c[1], c[2])) {
-                // As for a lone triangle: a line against the normal goes in.
-                bool entering = glm::dot(line.dir, glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0;
-                out.push_back(
-                    {h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface, k});
-            }
-        }
-        return true;
-    });
+namespace {
+
+/// Sorts the crossings from `first_new` on and merges those at one distance (each within the
+/// tolerance of the one before): one kind only is one crossing reported by several triangles;
+/// both kinds is a line grazing an edge or a vertex. (A line through a saddle vertex would
+/// cross there with both kinds around it; a lattice of rays meets a vertex exactly with
+/// probability zero.)
+void merge_coincident(CrossingList& out, size_t first_new) {
     auto mine = out.begin() + static_cast<std::ptrdiff_t>(first_new);
     std::sort(mine, out.end(), [](const Crossing& a, const Crossing& b) {
         return a.t < b.t || (a.t == b.t && a.element < b.element);
     });
-    // Take crossings at one distance together (each within the tolerance of the one before):
-    // one kind only is one crossing reported by several triangles; both kinds is a line
-    // grazing an edge or a vertex. (A line through a saddle vertex would cross there with
-    // both kinds around it; a lattice of rays meets a vertex exactly with probability zero.)
     size_t write = first_new;
     for (size_t i = first_new; i < out.size();) {
         size_t j = i + 1;
@@ -96,6 +79,37 @@ void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
         i = j;
     }
     out.resize(write);
+}
+
+/// The line's crossing of triangle k of `g`, if any, appended to `out`.
+inline void cross_triangle(const MeshGeometry& g, std::int32_t k, const Ray& line,
+                           const ShearedRay& sheared, CrossingList& out) {
+    const auto& c = g.corners[static_cast<size_t>(k)];
+    if (auto h = intersect(sheared, c[0], c[1], c[2])) {
+        // As for a lone triangle: a line against the normal goes in.
+        bool entering = glm::dot(line.dir, glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0;
+        out.push_back(
+            {h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface, k});
+    }
+}
+
+}  // namespace
+
+void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
+    const MeshGeometry& g = *mesh.geometry;
+    const ShearedRay sheared = shear(line);
+    const size_t first_new = out.size();
+    // Volume lines start outside the solids: where the mesh's box lies wholly ahead, the walk
+    // can use the cheaper forward slab test.
+    Range range = Range::universe();
+    if (double t_box; RayBoxTest(line).hits(g.box, -kInfinity, kInfinity, t_box) && t_box > 0.0)
+        range.lo = 0.0;
+    traverse<false>(g.bvh, line, range, [&](std::int32_t first, int count) {
+        for (std::int32_t k = first; k < first + count; ++k)
+            cross_triangle(g, k, line, sheared, out);
+        return true;
+    });
+    merge_coincident(out, first_new);
 }
 
 Triangle triangle_of(const TriangleMesh& mesh, int element) {
@@ -152,6 +166,25 @@ Vec3 shading_normal(const TriangleMesh& mesh, const Vec3& p, int element) {
 
 Bounds bounds(const TriangleMesh& mesh) {
     return mesh.geometry->box;
+}
+
+void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lines, unsigned mask,
+               CrossingList* const* out) {
+    const MeshGeometry& g = *mesh.geometry;
+    ShearedRay sheared[kMaxPacket];
+    size_t first_new[kMaxPacket] = {};
+    for (int r = 0; r < kMaxPacket; ++r)
+        if (mask >> r & 1u) {
+            sheared[r] = shear(lines[r]);
+            first_new[r] = out[r]->size();
+        }
+    traverse_packet(g.bvh, tests, mask, [&](std::int32_t first, int count, unsigned lines_in) {
+        for (std::int32_t k = first; k < first + count; ++k)
+            for (int r = 0; r < kMaxPacket; ++r)
+                if (lines_in >> r & 1u) cross_triangle(g, k, lines[r], sheared[r], *out[r]);
+    });
+    for (int r = 0; r < kMaxPacket; ++r)
+        if (mask >> r & 1u) merge_coincident(*out[r], first_new[r]);
 }
 
 }  // namespace strahl

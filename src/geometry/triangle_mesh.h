@@ -48,6 +48,12 @@ std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range ran
 /// triangle there (the test is watertight): coincident crossings of one kind count once, and
 /// entries and exits at one point (a line grazing an edge or a corner) become a touch.
 void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out);
+/// The same for a packet of lines walking the mesh's tree together (traverse_packet): line r
+/// (bit r of `mask`; `tests[r]` is RayBoxTest(lines[r])) appends its crossings to *out[r],
+/// exactly as crossings(mesh, lines[r], *out[r]) would.
+struct RayBoxTest;
+void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lines, unsigned mask,
+               CrossingList* const* out);
 /// The point projected onto triangle `element`'s plane and its geometric unit normal. Without
 /// a triangle (-1), the nearest one is searched for (the ray explainer's crossings).
 void surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element, Vec3& point,

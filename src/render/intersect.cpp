@@ -73,19 +73,68 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
     return passed;
 }
 
+namespace {
+
+/// Sort by t, ties by primitive, so the order does not depend on the traversal.
+void sort_by_t_and_primitive(CrossingList& out) {
+    stable_sort_crossings(out, [](const Crossing& a, const Crossing& b) {
+        return a.t < b.t || (a.t == b.t && a.prim < b.prim);
+    });
+}
+
+void tag(CrossingList& out, size_t first, std::int32_t prim) {
+    for (size_t k = first; k < out.size(); ++k) out[k].prim = prim;
+}
+
+}  // namespace
+
+void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int count,
+                   CrossingList* const* out) {
+    if (!bvh || count < 2) {
+        for (int r = 0; r < count; ++r) all_crossings(scene, bvh, lines[r], *out[r]);
+        return;
+    }
+    // Unused lanes repeat the first line, outside the mask.
+    RayBoxTest tests[kMaxPacket] = {RayBoxTest(lines[0]), RayBoxTest(lines[std::min(1, count - 1)]),
+                                    RayBoxTest(lines[std::min(2, count - 1)]),
+                                    RayBoxTest(lines[std::min(3, count - 1)])};
+    const unsigned all = (1u << count) - 1u;
+    for (int r = 0; r < count; ++r) out[r]->clear();
+    traverse_packet(*bvh, tests, all, [&](std::int32_t first, int n, unsigned mask) {
+        for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + n); ++k) {
+            const std::int32_t prim = bvh->order[k];
+            const Shape& shape = bvh->shapes[k];
+            size_t before[kMaxPacket] = {};
+            for (int r = 0; r < count; ++r) before[r] = out[r]->size();
+            if (const auto* mesh = std::get_if<TriangleMesh>(&shape)) {
+                crossings(*mesh, tests, lines, mask, out);
+            } else {
+                for (int r = 0; r < count; ++r)
+                    if (mask >> r & 1u) crossings(shape, lines[r], *out[r]);
+            }
+            for (int r = 0; r < count; ++r) tag(*out[r], before[r], prim);
+        }
+    });
+    for (int r = 0; r < count; ++r) {
+        for (std::int32_t i : bvh->unbounded) {
+            size_t before = out[r]->size();
+            crossings(scene.primitives[static_cast<size_t>(i)].shape, lines[r], *out[r]);
+            tag(*out[r], before, i);
+        }
+        sort_by_t_and_primitive(*out[r]);
+    }
+}
+
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
     for_candidates<false>(scene, bvh, line, Range::universe(),
                           [&](std::int32_t i, const Shape& shape) {
                               size_t first = out.size();
                               crossings(shape, line, out);
-                              for (size_t k = first; k < out.size(); ++k) out[k].prim = i;
+                              tag(out, first, i);
                               return true;
                           });
-    // Sort by t, ties by primitive, so the order does not depend on the traversal.
-    stable_sort_crossings(out, [](const Crossing& a, const Crossing& b) {
-        return a.t < b.t || (a.t == b.t && a.prim < b.prim);
-    });
+    sort_by_t_and_primitive(out);
 }
 
 }  // namespace strahl

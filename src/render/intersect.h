@@ -30,6 +30,12 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive
 /// order), each tagged with its primitive.
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out);
+/// The same for `count` (at most kMaxPacket) lines at once, *out[r] for lines[r]: the lines
+/// walk the BVH, and each mesh's own tree, together (accel/bvh_traversal.h, traverse_packet),
+/// with the same answers as one line at a time. For neighbouring parallel lines (a volume
+/// lattice) that is cheaper.
+void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int count,
+                   CrossingList* const* out);
 
 // The plain loops, for tests and tiny scenes.
 inline std::optional<Hit> closest_hit(const Scene& scene, const Ray& ray, Range range) {
