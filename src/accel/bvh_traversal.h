@@ -169,6 +169,41 @@ void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& vi
         traverse_pairs<false, kOrdered>(bvh, test, t_root, range, visit);
 }
 
+/// traverse_packet's walk below the root. Every line's slab test runs at every node, whether
+/// or not the line is still in the node's mask: four independent tests overlap in the CPU,
+/// and the mask is applied afterwards (a line outside it is never let back in).
+template <bool kForward, class Visit>
+void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned live, double lo,
+                 Visit&& visit) {
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        std::uint16_t mask;
+    };
+    Entry stack[256];
+    int top = 0;
+    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
+    while (top > 0) {
+        Entry e = stack[--top];
+        if (e.count > 0) {
+            visit(e.index, e.count, e.mask);
+            continue;
+        }
+        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
+        unsigned m[2] = {0, 0};
+        for (int r = 0; r < kMaxPacket; ++r) {
+            double t[2];
+            int hit = pair_tests[r].hits<kForward>(p, lo, kInfinity, t);
+            m[0] |= static_cast<unsigned>(hit & 1) << r;
+            m[1] |= static_cast<unsigned>(hit >> 1) << r;
+        }
+        for (int c = 1; c >= 0; --c) {
+            unsigned keep = m[c] & e.mask;
+            if (keep) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(keep)};
+        }
+    }
+}
+
 /// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's
 /// neighbouring lattice lines, which meet nearly the same nodes. A node is entered while any
 /// line of `mask` meets its box, and `visit(first, count, mask)` gets each leaf with the lines
@@ -193,34 +228,10 @@ void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask,
     }
     const RayPairTest pair_tests[kMaxPacket] = {RayPairTest(tests[0]), RayPairTest(tests[1]),
                                                 RayPairTest(tests[2]), RayPairTest(tests[3])};
-    struct Entry {
-        std::int32_t index;
-        std::uint16_t count;
-        std::uint16_t mask;
-    };
-    Entry stack[256];
-    int top = 0;
-    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
-    const double lo = ahead ? 0.0 : -kInfinity;
-    while (top > 0) {
-        Entry e = stack[--top];
-        if (e.count > 0) {
-            visit(e.index, e.count, e.mask);
-            continue;
-        }
-        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
-        unsigned m[2] = {0, 0};
-        for (int r = 0; r < kMaxPacket; ++r) {
-            if (!(e.mask >> r & 1u)) continue;
-            double t[2];
-            int hit = ahead ? pair_tests[r].hits<true>(p, lo, kInfinity, t)
-                            : pair_tests[r].hits<false>(p, lo, kInfinity, t);
-            m[0] |= static_cast<unsigned>(hit & 1) << r;
-            m[1] |= static_cast<unsigned>(hit >> 1) << r;
-        }
-        for (int c = 1; c >= 0; --c)
-            if (m[c]) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(m[c])};
-    }
+    if (ahead)
+        walk_packet<true>(bvh, pair_tests, live, 0.0, visit);
+    else
+        walk_packet<false>(bvh, pair_tests, live, -kInfinity, visit);
 }
 
 }  // namespace strahl
