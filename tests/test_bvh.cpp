@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "accel/bvh.h"
+#include "accel/bvh_traversal.h"
 #include "geometry/shape.h"
 #include "mesh/generate.h"
 #include "random_geometry.h"
@@ -629,7 +630,11 @@ TEST_CASE("bvh: the depth stays bounded for a pathological distribution", "[bvh]
 
 TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     // Volume mode walks neighbouring lattice lines together (traverse_packet); every line must
-    // get exactly what it gets alone, meshes and unbounded primitives included.
+    // get exactly what it gets alone, meshes and unbounded primitives included, with the AVX2
+    // walk (where the processor has it) and the portable one.
+    const bool simd = GENERATE(true, false);
+    packet_walk_simd = simd;
+    INFO("AVX2 walk allowed: " << simd);
     Scene scene = random_scene(300, 4242);
     Bvh bvh = build_bvh(scene.primitives);
     std::mt19937_64 rng(99);
@@ -658,6 +663,7 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
             crossed += alone.size() > 2 ? 1 : 0;  // more than the plane's two
         }
     }
+    packet_walk_simd = true;
     CHECK(differ == 0);
     CHECK(crossed > 1000);
 }

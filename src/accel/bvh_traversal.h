@@ -204,6 +204,85 @@ void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned liv
     }
 }
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define STRAHL_PACKET_AVX2 1
+/// Whether this processor has AVX2 (x86-64 processors since about 2013), asked once.
+inline bool cpu_has_avx2() {
+    static const bool has = __builtin_cpu_supports("avx2");
+    return has;
+}
+#endif
+
+/// Packet walks use AVX2 where the processor has it. Tests switch it off to check the portable
+/// walk, which must give the same answers.
+inline bool packet_walk_simd = true;
+
+#ifdef STRAHL_PACKET_AVX2
+
+/// walk_packet with the four lines in the four lanes of one AVX register: the same arithmetic
+/// as RayPairTest::hits, lane by lane (so the same masks, bit for bit), a quarter of the
+/// instructions. Built for AVX2 only in this function; no FMA, so nothing is contracted.
+template <bool kForward, class Visit>
+__attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const RayBoxTest* tests,
+                                                      unsigned live, double lo, Visit&& visit) {
+    using V4 = double __attribute__((vector_size(32)));
+    using M4 = long long __attribute__((vector_size(32)));
+    V4 origin[3], inv_dir[3];
+    M4 negative[3];
+    for (int a = 0; a < 3; ++a) {
+        origin[a] =
+            V4{tests[0].origin[a], tests[1].origin[a], tests[2].origin[a], tests[3].origin[a]};
+        inv_dir[a] =
+            V4{tests[0].inv_dir[a], tests[1].inv_dir[a], tests[2].inv_dir[a], tests[3].inv_dir[a]};
+        negative[a] = M4{tests[0].negative[a] ? -1LL : 0LL, tests[1].negative[a] ? -1LL : 0LL,
+                         tests[2].negative[a] ? -1LL : 0LL, tests[3].negative[a] ? -1LL : 0LL};
+    }
+    const V4 zero{0.0, 0.0, 0.0, 0.0};
+    const V4 far_widen = zero + RayBoxTest::kFarWiden;
+    const V4 near_widen = zero + RayBoxTest::kNearWiden;
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        std::uint16_t mask;
+    };
+    Entry stack[256];
+    int top = 0;
+    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
+    while (top > 0) {
+        Entry e = stack[--top];
+        if (e.count > 0) {
+            visit(e.index, e.count, e.mask);
+            continue;
+        }
+        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
+        unsigned m[2];
+        for (int c = 0; c < 2; ++c) {
+            V4 t_lo = zero + lo, t_hi = zero + kInfinity;
+            for (int a = 0; a < 3; ++a) {
+                V4 t_box_lo = (zero + p.lo[a][c] - origin[a]) * inv_dir[a];
+                V4 t_box_hi = (zero + p.hi[a][c] - origin[a]) * inv_dir[a];
+                V4 t0 = negative[a] ? t_box_hi : t_box_lo;
+                V4 t1 = negative[a] ? t_box_lo : t_box_hi;
+                if constexpr (kForward) {
+                    t1 *= far_widen;
+                } else {
+                    t0 *= t0 > zero ? near_widen : far_widen;
+                    t1 *= t1 > zero ? far_widen : near_widen;
+                }
+                t_lo = t0 > t_lo ? t0 : t_lo;
+                t_hi = t1 < t_hi ? t1 : t_hi;
+            }
+            M4 in = t_lo <= t_hi;
+            m[c] = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+        }
+        for (int c = 1; c >= 0; --c) {
+            unsigned keep = m[c] & e.mask;
+            if (keep) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(keep)};
+        }
+    }
+}
+#endif
+
 /// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's
 /// neighbouring lattice lines, which meet nearly the same nodes. A node is entered while any
 /// line of `mask` meets its box, and `visit(first, count, mask)` gets each leaf with the lines
@@ -228,6 +307,15 @@ void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask,
     }
     const RayPairTest pair_tests[kMaxPacket] = {RayPairTest(tests[0]), RayPairTest(tests[1]),
                                                 RayPairTest(tests[2]), RayPairTest(tests[3])};
+#ifdef STRAHL_PACKET_AVX2
+    if (packet_walk_simd && cpu_has_avx2()) {
+        if (ahead)
+            walk_packet_avx2<true>(bvh, tests, live, 0.0, visit);
+        else
+            walk_packet_avx2<false>(bvh, tests, live, -kInfinity, visit);
+        return;
+    }
+#endif
     if (ahead)
         walk_packet<true>(bvh, pair_tests, live, 0.0, visit);
     else
