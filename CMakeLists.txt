@@ -14,11 +14,20 @@ option(STRAHL_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(STRAHL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(STRAHL_BUILD_TESTS "Build the test suite" ON)
 option(STRAHL_BUILD_PREVIEW "Build the window of strahl view (GLFW, OpenGL)" ON)
+option(STRAHL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; implies sanitizers)" OFF)
 
 # Warnings and sanitizers travel as an INTERFACE target, linked by every target of ours.
 add_library(strahl_options INTERFACE)
 target_compile_options(strahl_options INTERFACE -Wall -Wextra -Wshadow -Wconversion
     $<$<BOOL:${STRAHL_WARNINGS_AS_ERRORS}>:-Werror>)
+if(STRAHL_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "STRAHL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    # Coverage instrumentation everywhere; only the fuzz targets link libFuzzer's main.
+    set(STRAHL_SANITIZE ON)
+    target_compile_options(strahl_options INTERFACE -fsanitize=fuzzer-no-link)
+endif()
 if(STRAHL_SANITIZE)
     target_compile_options(strahl_options INTERFACE -fsanitize=address,undefined
         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -48,4 +57,7 @@ add_subdirectory(src)
 if(STRAHL_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+endif()
+if(STRAHL_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()

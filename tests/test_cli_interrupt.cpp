@@ -53,3 +53,26 @@ TEST_CASE("interrupt: --save-partial writes the finished tiles", "[interrupt]") 
     CHECK(box.exists("part.png"));
     CHECK_THAT(r.err, Catch::Contains("wrote the finished tiles to part.png"));
 }
+
+TEST_CASE("interrupt: Ctrl-C stops a volume estimate at once and prints nothing",
+          "[interrupt][volume]") {
+    Sandbox box;
+    // 8192 rays a side, 64 views of 64 lattices: hours of work, so only Ctrl-C can end it in
+    // time; a row of 8192 rays takes milliseconds, so the stop is quick.
+    box.write("solid.scene",
+              "sphere { center 0 0 0 radius 1 }\ntorus { center 3 0 0 axis 0 1 0 "
+              "major 1 minor 0.3 }\n");
+    box.write("old.png", "an older map");
+    Result r = box.run(interrupted_run(
+        box,
+        "volume solid.scene --rays 8192 --views 64 --replicas 64 --map old.png --json "
+        ">report.txt",
+        0.8));
+    int code = -1, ms = -1;
+    REQUIRE(std::sscanf(r.out.c_str(), "%d %d", &code, &ms) == 2);
+    CHECK(code == 130);
+    CHECK(ms < 1000);
+    CHECK(box.read("old.png") == "an older map");
+    CHECK(box.read("report.txt").empty());
+    CHECK_THAT(r.err, Catch::Contains("interrupted: nothing written"));
+}

@@ -33,6 +33,23 @@ TEST_CASE("volume: the text report", "[volume]") {
         CHECK_THAT(r.out, Catch::Contains(line));
 }
 
+TEST_CASE("volume: the method line names the projection used", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    box.write("seen.scene", std::string(kSolids) +
+                                "perspective { eye 1 1 -12  look_at 1 0.5 0  up 0 1 0  fov 40 }\n");
+    CHECK_THAT(box.run(strahl("volume solids.scene --rays 64")).out,
+               Catch::Contains("method        parallel projection, 64 rays per side"));
+    CHECK_THAT(box.run(strahl("volume solids.scene --rays 64 --projection central")).out,
+               Catch::Contains("central projection (exact solid-angle weights)"));
+    // The scene's camera decides: a perspective camera is a central view, said so.
+    Result r = box.run(strahl("volume seen.scene --rays 64 --camera scene --json"));
+    REQUIRE(r.code == 0);
+    CHECK(nlohmann::json::parse(r.out)["projection"] == "central");
+    CHECK_THAT(box.run(strahl("volume seen.scene --rays 64 --camera scene")).out,
+               Catch::Contains("central projection"));
+}
+
 TEST_CASE("volume: --json has the volume, its error, the rays and the time", "[volume]") {
     Sandbox box;
     box.write("solids.scene", kSolids);

@@ -1,11 +1,15 @@
-// render() gives the same bytes and the same ray counts for any thread count, and a region
-// render is exactly the matching pixels of the full render.
+// render() gives the same bytes and the same ray counts for any thread count and on every run,
+// a region render is exactly the matching pixels of the full render, and a volume estimate
+// gives the same numbers, bit for bit, for 1, 2 and 7 threads and on every run.
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <set>
 #include <tuple>
 
 #include "render/render.h"
+#include "scene/load.h"
 #include "scene_building.h"
+#include "volume/measure.h"
 
 using namespace strahl;
 
@@ -130,4 +134,70 @@ TEST_CASE("determinism: a region render is exactly those pixels of the full rend
                 if (part.image.rgb[i + k] != full.image.rgb[j + k]) ++differing;
         }
     CHECK(differing == 0);
+}
+
+TEST_CASE("determinism: the same image on repeated runs", "[determinism]") {
+    const Scene scene = test_scene();
+    for (int threads : {1, 2, 7}) {
+        CAPTURE(threads);
+        RenderResult first = render_with(scene, threads);
+        RenderResult again = render_with(scene, threads);
+        REQUIRE(first.image.rgb.size() == again.image.rgb.size());
+        CHECK(std::memcmp(first.image.rgb.data(), again.image.rgb.data(),
+                          first.image.rgb.size() * sizeof(float)) == 0);
+        CHECK(as_tuple(first.counts) == as_tuple(again.counts));
+    }
+}
+
+namespace {
+
+/// Every number of a volume report that does not depend on the clock, for exact comparison.
+std::vector<double> report_numbers(const VolumeReport& r) {
+    std::vector<double> v{r.volume,
+                          r.signed_volume,
+                          r.std_error,
+                          static_cast<double>(r.rays),
+                          static_cast<double>(r.refined_cells),
+                          static_cast<double>(r.open_rays)};
+    if (r.centroid) v.insert(v.end(), {r.centroid->x, r.centroid->y, r.centroid->z});
+    for (int i = 0; i < kSegmentCategories; ++i)
+        v.push_back(static_cast<double>(r.counts[static_cast<SegmentCategory>(i)]));
+    for (const ViewResult& view : r.views) v.insert(v.end(), {view.volume, view.std_error});
+    if (r.map)
+        for (double t : r.map->values) v.push_back(t);
+    return v;
+}
+
+}  // namespace
+
+TEST_CASE("determinism: volume estimates are the same for 1, 2 and 7 threads, every run",
+          "[determinism][volume]") {
+    // A sphere, a CSG difference and a torus: every crossing kind and overlapping boxes.
+    const Scene scene = load_scene_from_string(
+        "sphere { center 0 0 0 radius 1 }\n"
+        "difference { box { min 1.5 -1 -1 max 3.5 1 1 } sphere { center 2.5 0 0 radius 1.2 } }\n"
+        "torus { center 0 2.5 0 axis 1 1 0 major 1 minor 0.4 }\n",
+        "determinism.scene", nullptr, false);
+    for (bool adaptive : {false, true}) {
+        CAPTURE(adaptive);
+        VolumeRequest req;
+        req.rays = 96;
+        req.replicas = 3;
+        req.views = 2;
+        req.adaptive = adaptive;
+        req.map_size = 32;
+        req.threads = 1;
+        const std::vector<double> one = report_numbers(measure_volume(scene, req));
+        REQUIRE(one.size() > 20);
+        CHECK(one[0] > 0.0);
+        for (int threads : {1, 2, 7}) {
+            CAPTURE(threads);
+            req.threads = threads;
+            for (int run = 0; run < 2; ++run) {
+                std::vector<double> many = report_numbers(measure_volume(scene, req));
+                REQUIRE(many.size() == one.size());
+                CHECK(std::memcmp(many.data(), one.data(), one.size() * sizeof(double)) == 0);
+            }
+        }
+    }
 }

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <new>
 
@@ -25,6 +26,10 @@ int main(int argc, char** argv) {
     commands.emplace_back(app.get_subcommand("ray"), ray);
     auto view = add_view_command(app);
     commands.emplace_back(app.get_subcommand("view"), view);
+
+    // Over a file-size limit (ulimit -f) a write should fail with an error the writer reports
+    // and cleans up after, not kill the process half-way through a file.
+    std::signal(SIGXFSZ, SIG_IGN);
 
     try {
         app.parse(argc, argv);

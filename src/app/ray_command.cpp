@@ -12,6 +12,7 @@
 #include "core/diag.h"
 #include "explain/ray_path.h"
 #include "render/whitted.h"
+#include "scene/limits.h"
 #include "scene/load.h"
 
 namespace strahl {
@@ -199,6 +200,16 @@ int run_ray(const RayArgs& a) {
         throw InputError(
             "give the ray's direction with --dir X Y Z or a second point with "
             "--to X Y Z (one of them)");
+    // The scene's bound on coordinates holds for the ray too (NaN and inf included).
+    for (const auto& [flag, values] :
+         {std::pair{"--from", &a.from}, {"--dir", &a.dir}, {"--to", &a.to}})
+        for (double v : *values)
+            if (!(std::abs(v) <= limits::kMaxCoordinate))
+                throw InputError(
+                    fmt::format("{} {} {} {}: every number must be finite and between "
+                                "-{:g} and {:g}",
+                                flag, (*values)[0], (*values)[1], (*values)[2],
+                                limits::kMaxCoordinate, limits::kMaxCoordinate));
     Vec3 from = vec_of(a.from);
     Vec3 dir = a.dir.empty() ? vec_of(a.to) - from : vec_of(a.dir);
     if (!(glm::length(dir) > 0.0) || !std::isfinite(glm::length(dir)))

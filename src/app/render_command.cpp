@@ -10,6 +10,7 @@
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/diag.h"
+#include "core/memory_budget.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "render/aov.h"
@@ -75,6 +76,11 @@ int run_render(const RenderArgs& args) {
     RenderOptions options;
     options.threads = args.threads;
     options.region = parse_region(args.region, image.width, image.height);
+    // Refused before any work: a frame this process cannot hold would fail only at the end.
+    int out_w = options.region.pixels() > 0 ? options.region.width() : image.width;
+    int out_h = options.region.pixels() > 0 ? options.region.height() : image.height;
+    check_fits_in_memory(image_bytes(out_w, out_h), fmt::format("a {}x{} image", out_w, out_h),
+                         "lower --width and --height, or render it in pieces with --region");
     // The input is good: load the image library while the scene renders.
     options.on_started = [] { start_loading_image_module(); };
 
@@ -83,7 +89,7 @@ int run_render(const RenderArgs& args) {
     InterruptGuard guard;
     options.cancel = &interrupted();
     RenderResult result = args.aov.empty() ? render(scene, options)
-                                            : render_aov(scene, options, *aov_from_name(args.aov));
+                                           : render_aov(scene, options, *aov_from_name(args.aov));
     bar.finish();
     if (result.cancelled) {
         // Tiles not rendered are black; without --save-partial nothing is written, so an

@@ -10,8 +10,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/interrupt.h"
 #include "app/progress.h"
+#include "core/cancel.h"
 #include "core/diag.h"
+#include "core/memory_budget.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "scene/limits.h"
@@ -69,13 +72,13 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
     fmt::print("strahl volume: {}\n", a.scene);
     fmt::print("  solids        {} measured\n", r.solids);
     std::string projection =
-        q.projection == VolumeProjection::parallel
-            ? "parallel"
-            : fmt::format("central, {} weights", q.weights == CentralWeights::exact
-                                                     ? "exact solid-angle"
-                                                     : "pyramid (biased)");
+        r.projection == VolumeProjection::parallel
+            ? "parallel projection"
+            : fmt::format("central projection ({} weights)", q.weights == CentralWeights::exact
+                                                                 ? "exact solid-angle"
+                                                                 : "pyramid, biased");
     fmt::print(
-        "  method        {} projection, {} rays per side, {} view{} x {} lattice{}{}, {} "
+        "  method        {}, {} rays per side, {} view{} x {} lattice{}{}, {} "
         "count\n",
         projection, q.rays, r.views.size(), r.views.size() == 1 ? "" : "s", q.replicas,
         q.replicas == 1 ? "" : "s", q.adaptive ? ", adaptive" : "",
@@ -150,7 +153,7 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
     j["seconds"] = r.seconds;
     j["centroid"] = r.centroid ? vec(*r.centroid) : json();
     j["solids"] = r.solids;
-    j["projection"] = q.projection == VolumeProjection::parallel ? "parallel" : "central";
+    j["projection"] = r.projection == VolumeProjection::parallel ? "parallel" : "central";
     j["weights"] = q.weights == CentralWeights::exact ? "exact" : "pyramid";
     j["count"] = q.rule == InsideRule::winding ? "winding" : "parity";
     j["lattice"] = q.lattice == LatticeKind::rotated ? "rotated" : "aligned";
@@ -239,10 +242,21 @@ int run_volume(VolumeArgs& a) {
                         "--rays {} with it",
                         limits::kMaxAdaptiveRays));
 
-    if (!a.map.empty())
+    // CLI11's ranges let NaN through (every comparison with it is false).
+    if (!std::isfinite(q.margin) || !std::isfinite(q.distance))
+        throw InputError("--margin and --distance must be finite numbers");
+    if (a.exact && !(std::isfinite(*a.exact) && *a.exact > 0.0))
+        throw InputError(fmt::format("--exact must be a positive volume, got {}", *a.exact));
+    if (!a.map.empty()) {
         check_output_path(a.map);
-    else
+        // A square map is the largest: its values (8 bytes a pixel) and the image of them.
+        auto side = static_cast<std::uint64_t>(q.map_size);
+        check_fits_in_memory(image_bytes(q.map_size, q.map_size) + side * side * 8,
+                             fmt::format("a {}x{} thickness map", q.map_size, q.map_size),
+                             "lower --map-size");
+    } else {
         q.map_size = 0;
+    }
 
     std::vector<std::string> warnings;
     Scene scene = load_scene(a.scene, &warnings, q.scene_camera);
@@ -251,7 +265,18 @@ int run_volume(VolumeArgs& a) {
 
     ProgressBar bar("measuring", !a.quiet && !a.json && ProgressBar::stderr_is_terminal());
     q.on_progress = [&](double f) { bar.update(f); };
-    VolumeReport report = measure_volume(scene, q);
+    InterruptGuard guard;
+    q.cancel = &interrupted();
+    VolumeReport report;
+    try {
+        report = measure_volume(scene, q);
+    } catch (const Cancelled&) {
+        // Nothing is printed or written: half a lattice is no estimate, and an earlier map of
+        // the same name stays as it was.
+        bar.finish();
+        fmt::print(stderr, "strahl: interrupted: nothing written\n");
+        return kInterruptedExit;
+    }
     bar.finish();
     if (report.map) write_image_via_module(a.map, map_image(*report.map));
 

@@ -1,15 +1,19 @@
 // Writing and reading image files through OpenImageIO.
 #include "io/image_io.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <string_view>
 
 #include "core/diag.h"
@@ -27,6 +31,33 @@ fs::path temporary_path(const fs::path& target) {
     std::string name = fmt::format(".{}.strahl-tmp-{}{}", target.stem().string(),
                                    static_cast<long>(getpid()), target.extension().string());
     return target.parent_path() / name;
+}
+
+/// Whether the format's encoder writes into memory here. The encoders' own file handling
+/// misses write errors (PNG reports success for a file cut short by a full disk, libjpeg
+/// exits the process), so they encode into memory and write_file writes the file. TIFF is
+/// the exception: OpenImageIO 2.4's TIFF writer leaves out the image directory when it
+/// writes to memory, and its file writes do report errors.
+bool encodes_in_memory(const FormatInfo& format) {
+    return format.extension != "tif" && format.extension != "tiff";
+}
+
+/// Flushes a written file to the disk, so a crash after the rename cannot leave it empty.
+bool sync_file(const fs::path& path) {
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+    return f && ::fsync(::fileno(f.get())) == 0;
+}
+
+/// Writes `bytes` to `path` and makes them durable, checking every step.
+void write_file(const fs::path& path, const std::vector<unsigned char>& bytes) {
+    auto why = [] { return std::string(std::strerror(errno != 0 ? errno : EIO)); };
+    errno = 0;
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
+    if (!f) throw RuntimeFailure(why());
+    if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() ||
+        std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0)
+        throw RuntimeFailure(why());
+    if (std::fclose(f.release()) != 0) throw RuntimeFailure(why());
 }
 
 }  // namespace
@@ -70,10 +101,26 @@ void write_image(const std::string& path, const Image& image) {
         fs::remove(temp, ignored);
         throw RuntimeFailure(fmt::format("cannot write '{}': {}", path, why));
     };
+    // Encoded (in memory, for most formats), written to the temporary file, synced and
+    // renamed: a failure at any point leaves the old file as it was and no temporary file.
+    const bool in_memory = encodes_in_memory(*format);
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    if (in_memory && (!out->supports("ioproxy") || !out->set_ioproxy(&memory)))
+        fail("the image library cannot encode this format in memory");
     if (!out->open(temp.string(), spec)) fail(out->geterror());
     if (!out->write_image(pixel_type, pixels)) fail(out->geterror());
     if (!out->close()) fail(out->geterror());
     out.reset();
+    if (in_memory) {
+        try {
+            write_file(temp, encoded);
+        } catch (const RuntimeFailure& e) {
+            fail(e.what());
+        }
+    } else if (!sync_file(temp)) {
+        fail(std::strerror(errno != 0 ? errno : EIO));
+    }
     std::error_code ec;
     fs::rename(temp, target, ec);
     if (ec) fail(ec.message());

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -87,8 +88,35 @@ void check_corner(TextScanner& s, const TextToken& corner, const ObjCounts& c) {
     if (n == 2) check_index(s, corner, parts[2], c.normals, "normal");
 }
 
+/// tinyobjloader separates with spaces and tabs only and ends a line at '\r': a vertical tab or
+/// form feed (white space to the scanner) or a lone '\r' would make the two read different
+/// statements (found by fuzzing: "f \v1 3 1" gave a corner past the last vertex).
+void check_separators(std::string_view text, const std::string& name) {
+    int line = 1;
+    std::size_t line_start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        char c = text[i];
+        auto u = static_cast<unsigned char>(c);
+        // A binary byte earlier in the file is the scanner's to report.
+        if ((u < 0x20 && c != '\t' && c != '\n' && c != '\r' && c != '\v' && c != '\f') ||
+            u == 0x7f)
+            return;
+        bool lone_cr = c == '\r' && (i + 1 == text.size() || text[i + 1] != '\n');
+        if (c == '\v' || c == '\f' || lone_cr)
+            throw InputError(SourceLoc{name, line, static_cast<int>(i - line_start) + 1},
+                             fmt::format("unexpected byte 0x{:02x}: OBJ separates with spaces "
+                                         "and tabs and ends lines with '\\n'",
+                                         static_cast<unsigned char>(c)));
+        if (c == '\n') {
+            ++line;
+            line_start = i + 1;
+        }
+    }
+}
+
 /// Every statement, checked the way strahl checks its own formats.
 ObjCounts check(std::string_view text, const std::string& name) {
+    check_separators(text, name);
     TextScanner s(text, name, true);
     ObjCounts c;
     for (TextToken k = s.next(); !k.empty(); k = s.next()) {
@@ -136,6 +164,42 @@ ObjCounts check(std::string_view text, const std::string& name) {
     return c;
 }
 
+/// The line of the `index`-th (0-based) statement starting with `keyword`, or 0: only needed
+/// for the message when tinyobjloader reads a number differently from the check.
+int line_of_statement(std::string_view text, std::string_view keyword, std::size_t index) {
+    int line = 1;
+    std::size_t seen = 0;
+    for (std::size_t at = 0; at < text.size(); ++line) {
+        std::size_t end = std::min(text.find('\n', at), text.size());
+        std::string_view l = text.substr(at, end - at);
+        std::size_t first = l.find_first_not_of(" \t");
+        if (first != std::string_view::npos) {
+            l.remove_prefix(first);
+            std::string_view word = l.substr(0, l.find_first_of(" \t\r"));
+            if (word == keyword && seen++ == index) return line;
+        }
+        at = end + 1;
+    }
+    return 0;
+}
+
+/// tinyobjloader parses numbers with its own code: "0e707107" is 0 to the check (and to C++)
+/// but 0·10^707107 = NaN to it (found by fuzzing). Whatever it makes of a number must still
+/// be finite.
+void check_parsed(std::string_view text, const std::string& name,
+                  const std::vector<tinyobj::real_t>& values, std::string_view keyword,
+                  const char* what) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (std::isfinite(values[i])) continue;
+        std::size_t statement = i / 3;
+        throw InputError(SourceLoc{name, line_of_statement(text, keyword, statement), 1},
+                         fmt::format("tinyobjloader reads this {} as ({}, {}, {}): write its "
+                                     "numbers without extreme exponents",
+                                     what, values[3 * statement], values[3 * statement + 1],
+                                     values[3 * statement + 2]));
+    }
+}
+
 /// Normals per position, if the file's per-corner normals allow it (see obj_reader.h).
 std::vector<Vec3> vertex_normals(const tinyobj::attrib_t& attrib,
                                  const std::vector<tinyobj::shape_t>& shapes, std::size_t count) {
@@ -175,6 +239,8 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
     }
     const tinyobj::attrib_t& attrib = reader.GetAttrib();
     const std::vector<tinyobj::shape_t>& shapes = reader.GetShapes();
+    check_parsed(bytes, name, attrib.vertices, "v", "vertex");
+    check_parsed(bytes, name, attrib.normals, "vn", "normal");
 
     Mesh mesh;
     mesh.source = name;
@@ -190,8 +256,17 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
         std::size_t at = 0;
         for (unsigned char n : shape.mesh.num_face_vertices) {
             corners.clear();
-            for (std::size_t k = 0; k < n; ++k)
-                corners.push_back(shape.mesh.indices[at + k].vertex_index);
+            for (std::size_t k = 0; k < n; ++k) {
+                std::int32_t v = shape.mesh.indices[at + k].vertex_index;
+                // The check above should make this impossible; should the two parsers ever
+                // disagree again, a bad index must not reach code that trusts it.
+                if (v < 0 || static_cast<std::size_t>(v) >= count)
+                    throw InputError(SourceLoc{name, 0, 0},
+                                     fmt::format("tinyobjloader read vertex index {} in face {}, "
+                                                 "outside the {} vertices strahl counted",
+                                                 v + 1, faces + 1, count));
+                corners.push_back(v);
+            }
             add_fan(mesh, corners);
             at += n;
             ++faces;

@@ -48,8 +48,12 @@ std::string read_file(const std::string& path) {
         return InputError(SourceLoc{path, 0, 0}, "cannot read mesh file: " + why);
     };
     std::error_code ec;
-    if (fs::is_directory(path, ec))
+    fs::file_status status = fs::status(path, ec);
+    if (fs::is_directory(status))
         throw fail(std::make_error_code(std::errc::is_a_directory).message());
+    // A pipe would block fopen until a writer comes, a device like /dev/zero never ends.
+    if (fs::exists(status) && !fs::is_regular_file(status))
+        throw fail("not a regular file (a device, pipe or socket)");
     errno = 0;
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
     if (!f) throw fail(system_reason(ENOENT));

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/diag.h"
+#include "core/memory_budget.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "preview/camera_controls.h"
@@ -91,6 +92,9 @@ Scene load(const ViewerOptions& o) {
     if (o.height) image.height = o.height;
     if (o.samples) image.samples = o.samples;
     if (o.max_depth) image.max_depth = o.max_depth;
+    check_fits_in_memory(image_bytes(image.width, image.height),
+                         fmt::format("a {}x{} image", image.width, image.height),
+                         "lower --width and --height");
     return scene;
 }
 

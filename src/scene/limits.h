@@ -18,5 +18,7 @@ inline constexpr int kMaxVolumeRays = 65536;   ///< volume rays per side (4.3e9 
 inline constexpr int kMaxAdaptiveRays = 8192;  ///< adaptive keeps 4 bytes per ray
 inline constexpr int kMaxVolumeViews = 64;
 inline constexpr int kMaxVolumeReplicas = 64;
+/// A scene or NFF file, and each file it includes: 1 GiB.
+inline constexpr long long kMaxSceneFileBytes = 1LL << 30;
 
 }  // namespace strahl::limits

@@ -1,6 +1,8 @@
 // File reading and reader dispatch for scenes; the only part of src/scene that touches the disk.
 #include "scene/load.h"
 
+#include <fmt/core.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <system_error>
 
 #include "scene/builder.h"
+#include "scene/limits.h"
 #include "scene/mesh_import.h"
 #include "scene/nff_reader.h"
 #include "scene/parser.h"
@@ -26,8 +29,18 @@ enum class Format { native, nff };
 /// The whole file, or nothing with `reason` set to the system's explanation.
 std::optional<std::string> read_file(const std::string& path, std::string& reason) {
     std::error_code ec;
-    if (fs::is_directory(path, ec)) {
+    fs::file_status status = fs::status(path, ec);
+    if (fs::is_directory(status)) {
         reason = std::make_error_code(std::errc::is_a_directory).message();
+        return std::nullopt;
+    }
+    // A pipe would block fopen until a writer comes, a device like /dev/zero never ends.
+    if (fs::exists(status) && !fs::is_regular_file(status)) {
+        reason = "not a regular file (a device, pipe or socket)";
+        return std::nullopt;
+    }
+    if (fs::exists(status) && fs::file_size(path, ec) > limits::kMaxSceneFileBytes) {
+        reason = fmt::format("larger than the limit of {} bytes", limits::kMaxSceneFileBytes);
         return std::nullopt;
     }
     errno = 0;

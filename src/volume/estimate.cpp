@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "core/cancel.h"
 #include "core/diag.h"
 #include "core/parallel.h"
 #include "render/intersect.h"
@@ -155,6 +156,7 @@ struct RowResult {
 struct Scratch {
     CrossingList crossings;
     LineSegments line;
+    CrossingList packet[kMaxPacket];  ///< the crossings of a packet of neighbouring lines
 };
 
 /// A cell's signature for adaptive refinement: which boundaries its ray crossed.
@@ -167,18 +169,19 @@ std::uint32_t signature(const CrossingList& crossings) {
     return h;
 }
 
-/// Casts one ray and adds what it saw, times `weight` and `sign`, to `row` (sign -1 takes a
-/// coarse ray back out when adaptive refinement replaces its cell). Returns its signature.
-std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const Ray& ray,
-                   double weight, bool parallel, double sign, Scratch& s, RowResult& row) {
-    all_crossings(solids.scene, &solids.bvh, ray, s.crossings);
-    inside_segments(s.crossings, o.rule, solids.surface_prim, s.line);
+/// Adds what one ray saw (its sorted crossings), times `weight` and `sign`, to `row` (sign -1
+/// takes a coarse ray back out when adaptive refinement replaces its cell). Returns its
+/// signature.
+std::uint32_t add_ray(const MeasuredSolids& solids, const EstimateOptions& o, const Ray& ray,
+                      const CrossingList& crossings, double weight, bool parallel, double sign,
+                      Scratch& s, RowResult& row) {
+    inside_segments(crossings, o.rule, solids.surface_prim, s.line);
     ++row.rays;
-    if (sign > 0.0) count_categories(s.crossings, s.line, row.counts);
+    if (sign > 0.0) count_categories(crossings, s.line, row.counts);
     auto flag = [&](Problem p) {
         if (row.problem != Problem::none) return;
         row.problem = p;
-        for (const Crossing& c : s.crossings)
+        for (const Crossing& c : crossings)
             if (c.kind != CrossingKind::touch) {
                 row.problem_prim = c.prim;
                 break;
@@ -227,7 +230,14 @@ std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const
             row.signed_volume += w * p.winding * (d1 * d1 * d1 - d0 * d0 * d0) / 3.0;
         }
     }
-    return signature(s.crossings);
+    return signature(crossings);
+}
+
+/// Casts one ray and adds what it saw (add_ray).
+std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const Ray& ray,
+                   double weight, bool parallel, double sign, Scratch& s, RowResult& row) {
+    all_crossings(solids.scene, &solids.bvh, ray, s.crossings);
+    return add_ray(solids, o, ray, s.crossings, weight, parallel, sign, s, row);
 }
 
 /// "'lens'", or "the sphere defined at a.scene:3:1" for an unnamed one.
@@ -299,16 +309,28 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
     parallel_for(
         rows, options.threads,
         [&](std::size_t r, int worker) {
+            throw_if_cancelled(options.cancel);
             Scratch& s = scratch[static_cast<size_t>(worker)];
             RowResult& row = results[r];
             if (options.adaptive)
                 signatures[r].resize(static_cast<size_t>(row_end[r] - row_begin[r]));
-            for (int i = row_begin[r]; i < row_end[r]; ++i) {
-                Ray ray;
-                double weight;
-                lattice.cell_ray(r, i, 0, 0, 1, ray, weight);
-                std::uint32_t sig = cast(solids, options, ray, weight, parallel, 1.0, s, row);
-                if (options.adaptive) signatures[r][static_cast<size_t>(i - row_begin[r])] = sig;
+            // Neighbours along the row walk the trees together, then add up in order.
+            for (int i0 = row_begin[r]; i0 < row_end[r]; i0 += kMaxPacket) {
+                const int n = std::min(kMaxPacket, row_end[r] - i0);
+                Ray rays[kMaxPacket];
+                double weights[kMaxPacket];
+                CrossingList* lists[kMaxPacket];
+                for (int k = 0; k < n; ++k) {
+                    lattice.cell_ray(r, i0 + k, 0, 0, 1, rays[k], weights[k]);
+                    lists[k] = &s.packet[k];
+                }
+                all_crossings(solids.scene, &solids.bvh, rays, n, lists);
+                for (int k = 0; k < n; ++k) {
+                    std::uint32_t sig = add_ray(solids, options, rays[k], s.packet[k], weights[k],
+                                                parallel, 1.0, s, row);
+                    if (options.adaptive)
+                        signatures[r][static_cast<size_t>(i0 + k - row_begin[r])] = sig;
+                }
             }
         },
         progress(0.0, first_share));
@@ -324,6 +346,7 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
         parallel_for(
             rows, options.threads,
             [&](std::size_t r, int worker) {
+                throw_if_cancelled(options.cancel);
                 Scratch& s = scratch[static_cast<size_t>(worker)];
                 RowResult& row = results[r];
                 auto sr = static_cast<std::ptrdiff_t>(r);

@@ -3,6 +3,7 @@
 // for the centroid and the segment categories. Guard rails are checked here too.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -41,6 +42,8 @@ struct EstimateOptions {
     int split = 4;
     int threads = 0;                          ///< 0: all cores
     std::function<void(double)> on_progress;  ///< fraction done, from the calling thread
+    /// Polled before each lattice row; once set, estimate_volume throws Cancelled.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 struct Estimate {

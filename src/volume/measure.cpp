@@ -115,6 +115,7 @@ public:
                 o.adaptive = req_.adaptive;
                 o.split = req_.split;
                 o.threads = req_.threads;
+                o.cancel = req_.cancel;
                 replica_placement(r, req_.lattice, o.angle, o.offset);
                 int unit = done_++;
                 if (req_.on_progress)
@@ -192,6 +193,7 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
                     ? fit_parallel_view(sel.scene.primitives, d, req.margin)
                     : fit_central_view(sel.scene.primitives, d, req.distance, req.margin));
     }
+    report.projection = views[0].projection;
 
     // The lattice sizes: the convergence table's powers of two, then the requested size.
     std::vector<int> sizes;
@@ -290,7 +292,8 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
             report.volume, report.signed_volume,
             scene.meshes.empty() ? "" : " (overlapping shells, or a mesh that cuts itself)"));
     if (req.map_size > 0)
-        report.map = thickness_map(solids, views[0], req.map_size, req.rule, req.threads);
+        report.map =
+            thickness_map(solids, views[0], req.map_size, req.rule, req.threads, req.cancel);
     if (req.convergence)
         for (size_t i = 0; i < levels.size(); ++i)
             report.convergence.push_back({sizes[i], levels[i].rays, mean(levels[i].volumes),

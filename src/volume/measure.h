@@ -34,6 +34,8 @@ struct VolumeRequest {
     int map_size = 0;             ///< > 0: a thickness map this wide of the first view
     int threads = 0;
     std::function<void(double)> on_progress;
+    /// Polled between lattice rows and map rows; once set, measure_volume throws Cancelled.
+    const std::atomic<bool>* cancel = nullptr;
 };
 
 /// One view's result: the mean over its replicas.
@@ -70,6 +72,8 @@ struct ConvergenceRow {
 };
 
 struct VolumeReport {
+    /// The projection used: the request's, or with --camera scene the scene camera's.
+    VolumeProjection projection = VolumeProjection::parallel;
     double volume = 0.0;
     /// Winding rule: ∫ winding dV, the divergence theorem's answer (overlaps counted twice,
     /// inside-out shells negative). Equal to `volume` unless shells overlap or are inverted.

@@ -4,13 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/cancel.h"
 #include "core/parallel.h"
 #include "render/intersect.h"
 
 namespace strahl {
 
 ThicknessMap thickness_map(const MeasuredSolids& solids, const VolumeView& view, int longer_side,
-                           InsideRule rule, int threads) {
+                           InsideRule rule, int threads, const std::atomic<bool>* cancel) {
     ThicknessMap map;
     double pitch = 2.0 * std::max(view.half_width, view.half_height) / longer_side;
     map.width = std::max(1, static_cast<int>(std::lround(2.0 * view.half_width / pitch)));
@@ -20,6 +21,7 @@ ThicknessMap thickness_map(const MeasuredSolids& solids, const VolumeView& view,
     std::vector<CrossingList> crossings(static_cast<size_t>(workers));
     std::vector<LineSegments> lines(static_cast<size_t>(workers));
     parallel_for(static_cast<size_t>(map.height), threads, [&](size_t y, int worker) {
+        throw_if_cancelled(cancel);
         CrossingList& c = crossings[static_cast<size_t>(worker)];
         LineSegments& line = lines[static_cast<size_t>(worker)];
         double wy = view.half_height - (static_cast<double>(y) + 0.5) * pitch;

@@ -2,6 +2,7 @@
 // inside the solids, on a regular grid over the window (parallel) or the image (central).
 #pragma once
 
+#include <atomic>
 #include <vector>
 
 #include "volume/estimate.h"
@@ -15,8 +16,9 @@ struct ThicknessMap {
     double max = 0.0;
 };
 
-/// The map with `longer_side` pixels along the view's longer side; pixels square.
+/// The map with `longer_side` pixels along the view's longer side; pixels square. Throws
+/// Cancelled once `cancel` is set (polled before each row).
 ThicknessMap thickness_map(const MeasuredSolids& solids, const VolumeView& view, int longer_side,
-                           InsideRule rule, int threads);
+                           InsideRule rule, int threads, const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace strahl
