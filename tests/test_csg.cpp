@@ -398,9 +398,9 @@ TEST_CASE("csg: random trees against a direct inside test", "[csg]") {
                     break;
                 }
             auto hit = first_hit(r.csg, ray, range);
-            bool ok =
-                hit.has_value() == (want != nullptr) &&
-                (!hit || (hit->t == want->t && hit->element == want->element && hit->part == want->part));
+            bool ok = hit.has_value() == (want != nullptr) &&
+                      (!hit || (hit->t == want->t && hit->element == want->element &&
+                                hit->part == want->part));
             if (!ok) fail(wrong_hit, "first_hit is not the first crossing in range", ray);
         }
     }

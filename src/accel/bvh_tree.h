@@ -48,5 +48,4 @@ inline constexpr int kMaxPacket = 4;
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
 BvhTree build_bvh(std::span<const Bounds> boxes);
 
-
 }  // namespace strahl

@@ -19,8 +19,7 @@ struct Torus;
 struct Transformed;
 struct Csg;
 
-using Shape =
-    std::variant<Sphere, Cylinder, Cone, Plane, Triangle, TriangleMesh, Polygon, Box, Torus,
-                 Transformed, Csg>;
+using Shape = std::variant<Sphere, Cylinder, Cone, Plane, Triangle, TriangleMesh, Polygon, Box,
+                           Torus, Transformed, Csg>;
 
 }  // namespace strahl
