@@ -18,8 +18,10 @@ option(STRAHL_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; impli
 
 # Warnings and sanitizers travel as an INTERFACE target, linked by every target of ours.
 add_library(strahl_options INTERFACE)
+# No fused multiply-adds behind our back: the SIMD walks (built for AVX2 and AVX-512, which
+# have FMA) must round exactly as the portable code does, so answers do not depend on the CPU.
 target_compile_options(strahl_options INTERFACE -Wall -Wextra -Wshadow -Wconversion
-    $<$<BOOL:${STRAHL_WARNINGS_AS_ERRORS}>:-Werror>)
+    -ffp-contract=off $<$<BOOL:${STRAHL_WARNINGS_AS_ERRORS}>:-Werror>)
 if(STRAHL_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         message(FATAL_ERROR "STRAHL_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")

@@ -630,11 +630,12 @@ TEST_CASE("bvh: the depth stays bounded for a pathological distribution", "[bvh]
 
 TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     // Volume mode walks neighbouring lattice lines together (traverse_packet); every line must
-    // get exactly what it gets alone, meshes and unbounded primitives included, with the AVX2
-    // walk (where the processor has it) and the portable one.
-    const bool simd = GENERATE(true, false);
-    packet_walk_simd = simd;
-    INFO("AVX2 walk allowed: " << simd);
+    // get exactly what it gets alone, meshes and unbounded primitives included, with the
+    // AVX-512 and AVX2 walks (where the processor has them) and the portable one.
+    const PacketWalk walk = GENERATE(PacketWalk::avx512, PacketWalk::avx2, PacketWalk::portable);
+    packet_walk_limit = walk;
+    INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
+                                 << static_cast<int>(best_packet_walk()));
     Scene scene = random_scene(300, 4242);
     Bvh bvh = build_bvh(scene.primitives);
     std::mt19937_64 rng(99);
@@ -652,7 +653,8 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
                     : Ray{Vec3{uniform(rng, -12, 12), uniform(rng, -12, 12), uniform(rng, -12, 12)},
                           random_unit(rng)};
         CrossingList got[kMaxPacket];
-        CrossingList* out[kMaxPacket] = {&got[0], &got[1], &got[2], &got[3]};
+        CrossingList* out[kMaxPacket];
+        for (int r = 0; r < kMaxPacket; ++r) out[r] = &got[r];
         all_crossings(scene, &bvh, lines, n, out);
         for (int r = 0; r < n; ++r) {
             CrossingList alone;
@@ -663,7 +665,7 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
             crossed += alone.size() > 2 ? 1 : 0;  // more than the plane's two
         }
     }
-    packet_walk_simd = true;
+    packet_walk_limit = PacketWalk::avx512;
     CHECK(differ == 0);
     CHECK(crossed > 1000);
 }

@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "accel/bvh_traversal.h"
 #include "geometry/shape.h"
 
 using namespace strahl;
@@ -657,4 +658,55 @@ TEST_CASE("triangle mesh: an empty mesh meets nothing", "[triangle]") {
     crossings(empty, Ray{Vec3{0.0}, Vec3{1.0, 0.0, 0.0}}, out);
     CHECK(out.empty());
     CHECK(bounds(empty).empty());
+}
+
+TEST_CASE("triangle mesh: parallel lines in a packet get each line's own crossings", "[triangle]") {
+    // Volume mode's lattice lines are parallel: the packet query tests them against each
+    // triangle in SIMD lanes (AVX-512, AVX2) and must give, bit for bit, what each line gets
+    // alone, here for lines aimed exactly at vertices and edge points, and for lattice rows.
+    const PacketWalk walk = GENERATE(PacketWalk::avx512, PacketWalk::avx2, PacketWalk::portable);
+    packet_walk_limit = walk;
+    INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
+                                 << static_cast<int>(best_packet_walk()));
+    Mesh m = icosphere(3);
+    const TriangleMesh shape = m.shape();
+    std::vector<Vec3> targets = m.vertices;
+    for (auto [a, b] : m.edges())
+        targets.push_back(
+            0.5 * (m.vertices[static_cast<size_t>(a)] + m.vertices[static_cast<size_t>(b)]));
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> u(-1.2, 1.2);
+    std::uniform_int_distribution<size_t> pick(0, targets.size() - 1);
+    int differ = 0, crossed = 0, packets = 0;
+    for (int bundle = 0; bundle < 400; ++bundle, ++packets) {
+        const Vec3 dir = random_unit(rng);
+        const Vec3 side = glm::normalize(glm::cross(dir, random_unit(rng)));
+        const Vec3 start{u(rng), u(rng), u(rng)};
+        Ray lines[kMaxPacket];
+        RayBoxTest tests[kMaxPacket];
+        CrossingList got[kMaxPacket];
+        CrossingList* out[kMaxPacket];
+        for (int r = 0; r < kMaxPacket; ++r) {
+            // Even bundles: a lattice row; odd ones: lines through exact vertices and edges.
+            const Vec3 through = bundle % 2 == 0 ? start + 0.02 * r * side : targets[pick(rng)];
+            lines[r] = Ray{through - 3.0 * dir, dir};
+            tests[r] = RayBoxTest(lines[r]);
+            out[r] = &got[r];
+        }
+        const unsigned mask = bundle % 5 == 4 ? 0x5a5au : (1u << kMaxPacket) - 1u;
+        crossings(shape, tests, lines, mask, out);
+        for (int r = 0; r < kMaxPacket; ++r) {
+            CrossingList alone;
+            if (mask >> r & 1u) crossings(shape, lines[r], alone);
+            bool equal = alone.size() == got[r].size();
+            for (size_t k = 0; equal && k < alone.size(); ++k)
+                equal = alone[k].t == got[r][k].t && alone[k].kind == got[r][k].kind &&
+                        alone[k].element == got[r][k].element;
+            differ += equal ? 0 : 1;
+            crossed += alone.empty() ? 0 : 1;
+        }
+    }
+    packet_walk_limit = PacketWalk::avx512;
+    CHECK(differ == 0);
+    CHECK(crossed > packets * kMaxPacket / 4);
 }

@@ -20,6 +20,7 @@ struct RayBoxTest {
     double inv_dir[3];
     bool negative[3];
 
+    RayBoxTest() = default;
     explicit RayBoxTest(const Ray& ray) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = ray.origin[a];
@@ -67,6 +68,7 @@ struct RayPairTest {
     std::size_t near_offset[3];
     std::size_t far_offset[3];
 
+    RayPairTest() = default;
     explicit RayPairTest(const RayBoxTest& t) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = Lanes{t.origin[a], t.origin[a]};
@@ -170,8 +172,8 @@ void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& vi
 }
 
 /// traverse_packet's walk below the root. Every line's slab test runs at every node, whether
-/// or not the line is still in the node's mask: four independent tests overlap in the CPU,
-/// and the mask is applied afterwards (a line outside it is never let back in).
+/// or not the line is still in the node's mask: independent tests overlap in the CPU, and the
+/// mask is applied afterwards (a line outside it is never let back in).
 template <bool kForward, class Visit>
 void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned live, double lo,
                  Visit&& visit) {
@@ -204,42 +206,70 @@ void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned liv
     }
 }
 
+/// Which packet walk traverse_packet takes: the portable one above, or the lines in the lanes of
+/// AVX2 (two registers of four) or AVX-512 (one of eight) registers. All give the same masks,
+/// bit for bit.
+enum class PacketWalk { portable, avx2, avx512 };
+
+/// The widest walk this processor runs, asked once.
+inline PacketWalk best_packet_walk() {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define STRAHL_PACKET_AVX2 1
-/// Whether this processor has AVX2 (x86-64 processors since about 2013), asked once.
-inline bool cpu_has_avx2() {
-    static const bool has = __builtin_cpu_supports("avx2");
-    return has;
-}
+    static const PacketWalk best = __builtin_cpu_supports("avx512f") ? PacketWalk::avx512
+                                   : __builtin_cpu_supports("avx2")  ? PacketWalk::avx2
+                                                                     : PacketWalk::portable;
+    return best;
+#else
+    return PacketWalk::portable;
 #endif
+}
 
-/// Packet walks use AVX2 where the processor has it. Tests switch it off to check the portable
-/// walk, which must give the same answers.
-inline bool packet_walk_simd = true;
+/// The widest walk traverse_packet may take. Tests lower it to check the narrower walks, which
+/// must give the same answers.
+inline PacketWalk packet_walk_limit = PacketWalk::avx512;
 
-#ifdef STRAHL_PACKET_AVX2
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define STRAHL_PACKET_SIMD 1
+#include <immintrin.h>
 
-/// walk_packet with the four lines in the four lanes of one AVX register: the same arithmetic
-/// as RayPairTest::hits, lane by lane (so the same masks, bit for bit), a quarter of the
-/// instructions. Built for AVX2 only in this function; no FMA, so nothing is contracted.
-template <bool kForward, class Visit>
-__attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const RayBoxTest* tests,
-                                                      unsigned live, double lo, Visit&& visit) {
-    using V4 = double __attribute__((vector_size(32)));
-    using M4 = long long __attribute__((vector_size(32)));
-    V4 origin[3], inv_dir[3];
-    M4 negative[3];
-    for (int a = 0; a < 3; ++a) {
-        origin[a] =
-            V4{tests[0].origin[a], tests[1].origin[a], tests[2].origin[a], tests[3].origin[a]};
-        inv_dir[a] =
-            V4{tests[0].inv_dir[a], tests[1].inv_dir[a], tests[2].inv_dir[a], tests[3].inv_dir[a]};
-        negative[a] = M4{tests[0].negative[a] ? -1LL : 0LL, tests[1].negative[a] ? -1LL : 0LL,
-                         tests[2].negative[a] ? -1LL : 0LL, tests[3].negative[a] ? -1LL : 0LL};
-    }
-    const V4 zero{0.0, 0.0, 0.0, 0.0};
-    const V4 far_widen = zero + RayBoxTest::kFarWiden;
-    const V4 near_widen = zero + RayBoxTest::kNearWiden;
+using PacketLanes4 = double __attribute__((vector_size(32)));
+using PacketLanes8 = double __attribute__((vector_size(64)));
+
+/// Bit l set where lane l of a and b compare true by kCmp (_CMP_LE_OQ, ...), as the scalar
+/// comparison would (the ordered predicates are false for a NaN): one compare into a mask.
+/// By reference, so that callers built without the instruction set pass no such registers.
+template <int kCmp>
+__attribute__((target("avx2"))) inline unsigned lane_bits(const PacketLanes4& a,
+                                                          const PacketLanes4& b) {
+    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, kCmp)));
+}
+template <int kCmp>
+__attribute__((target("avx512f"))) inline unsigned lane_bits(const PacketLanes8& a,
+                                                             const PacketLanes8& b) {
+    return _mm512_cmp_pd_mask(a, b, kCmp);
+}
+
+/// walk_packet with the lines in the lanes of `kGroups` registers of type V: the same
+/// arithmetic as RayPairTest::hits, lane by lane (so the same masks, bit for bit), for a
+/// fraction of the instructions. Inlined into the two wrappers below, each built for its
+/// instruction set only (the per-node test would not inline across target options).
+template <class V, class M, int kGroups, bool kForward, class Visit>
+[[gnu::always_inline]] inline void walk_packet_lanes(const BvhTree& bvh, const RayBoxTest* tests,
+                                                     unsigned live, double lo, Visit&& visit) {
+    constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
+    static_assert(kLanes * kGroups == kMaxPacket);
+    V origin[kGroups][3], inv_dir[kGroups][3];
+    M negative[kGroups][3];
+    for (int g = 0; g < kGroups; ++g)
+        for (int a = 0; a < 3; ++a)
+            for (int l = 0; l < kLanes; ++l) {
+                const RayBoxTest& t = tests[g * kLanes + l];
+                origin[g][a][l] = t.origin[a];
+                inv_dir[g][a][l] = t.inv_dir[a];
+                negative[g][a][l] = t.negative[a] ? -1 : 0;
+            }
+    const V zero = V{} + 0.0;
+    const V far_widen = zero + RayBoxTest::kFarWiden;
+    const V near_widen = zero + RayBoxTest::kNearWiden;
     struct Entry {
         std::int32_t index;
         std::uint16_t count;
@@ -255,31 +285,49 @@ __attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const 
             continue;
         }
         const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
-        unsigned m[2];
-        for (int c = 0; c < 2; ++c) {
-            V4 t_lo = zero + lo, t_hi = zero + kInfinity;
-            for (int a = 0; a < 3; ++a) {
-                V4 t_box_lo = (zero + p.lo[a][c] - origin[a]) * inv_dir[a];
-                V4 t_box_hi = (zero + p.hi[a][c] - origin[a]) * inv_dir[a];
-                V4 t0 = negative[a] ? t_box_hi : t_box_lo;
-                V4 t1 = negative[a] ? t_box_lo : t_box_hi;
-                if constexpr (kForward) {
-                    t1 *= far_widen;
-                } else {
-                    t0 *= t0 > zero ? near_widen : far_widen;
-                    t1 *= t1 > zero ? far_widen : near_widen;
+        unsigned m[2] = {0, 0};
+        for (int c = 0; c < 2; ++c)
+            for (int g = 0; g < kGroups; ++g) {
+                V t_lo = zero + lo, t_hi = zero + kInfinity;
+                for (int a = 0; a < 3; ++a) {
+                    V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
+                    V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
+                    V t0 = negative[g][a] ? t_box_hi : t_box_lo;
+                    V t1 = negative[g][a] ? t_box_lo : t_box_hi;
+                    if constexpr (kForward) {
+                        t1 *= far_widen;
+                    } else {
+                        t0 *= t0 > zero ? near_widen : far_widen;
+                        t1 *= t1 > zero ? far_widen : near_widen;
+                    }
+                    t_lo = t0 > t_lo ? t0 : t_lo;
+                    t_hi = t1 < t_hi ? t1 : t_hi;
                 }
-                t_lo = t0 > t_lo ? t0 : t_lo;
-                t_hi = t1 < t_hi ? t1 : t_hi;
+                m[c] |= lane_bits<_CMP_LE_OQ>(t_lo, t_hi) << (g * kLanes);
             }
-            M4 in = t_lo <= t_hi;
-            m[c] = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
-        }
         for (int c = 1; c >= 0; --c) {
             unsigned keep = m[c] & e.mask;
             if (keep) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(keep)};
         }
     }
+}
+
+using PacketMask4 = long long __attribute__((vector_size(32)));
+using PacketMask8 = long long __attribute__((vector_size(64)));
+
+template <bool kForward, class Visit>
+__attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const RayBoxTest* tests,
+                                                      unsigned live, double lo, Visit&& visit) {
+    walk_packet_lanes<PacketLanes4, PacketMask4, kMaxPacket / 4, kForward>(bvh, tests, live, lo,
+                                                                           visit);
+}
+
+template <bool kForward, class Visit>
+__attribute__((target("avx512f"))) void walk_packet_avx512(const BvhTree& bvh,
+                                                           const RayBoxTest* tests, unsigned live,
+                                                           double lo, Visit&& visit) {
+    walk_packet_lanes<PacketLanes8, PacketMask8, kMaxPacket / 8, kForward>(bvh, tests, live, lo,
+                                                                           visit);
 }
 #endif
 
@@ -287,7 +335,8 @@ __attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const 
 /// neighbouring lattice lines, which meet nearly the same nodes. A node is entered while any
 /// line of `mask` meets its box, and `visit(first, count, mask)` gets each leaf with the lines
 /// that meet it: for every line exactly the leaves its own walk would reach, so the answers
-/// are the same, while the lines share the walk's loads, branches and stack.
+/// are the same, while the lines share the walk's loads, branches and stack. `tests` has
+/// kMaxPacket entries; those outside `mask` are never used for an answer.
 template <class Visit>
 void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask, Visit&& visit) {
     if (bvh.nodes.empty() || mask == 0) return;
@@ -305,21 +354,30 @@ void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask,
         visit(bvh.nodes[0].offset, bvh.nodes[0].count, live);
         return;
     }
-    const RayPairTest pair_tests[kMaxPacket] = {RayPairTest(tests[0]), RayPairTest(tests[1]),
-                                                RayPairTest(tests[2]), RayPairTest(tests[3])};
-#ifdef STRAHL_PACKET_AVX2
-    if (packet_walk_simd && cpu_has_avx2()) {
+    const double lo = ahead ? 0.0 : -kInfinity;
+#ifdef STRAHL_PACKET_SIMD
+    const PacketWalk walk = std::min(packet_walk_limit, best_packet_walk());
+    if (walk == PacketWalk::avx512) {
         if (ahead)
-            walk_packet_avx2<true>(bvh, tests, live, 0.0, visit);
+            walk_packet_avx512<true>(bvh, tests, live, lo, visit);
         else
-            walk_packet_avx2<false>(bvh, tests, live, -kInfinity, visit);
+            walk_packet_avx512<false>(bvh, tests, live, lo, visit);
+        return;
+    }
+    if (walk == PacketWalk::avx2) {
+        if (ahead)
+            walk_packet_avx2<true>(bvh, tests, live, lo, visit);
+        else
+            walk_packet_avx2<false>(bvh, tests, live, lo, visit);
         return;
     }
 #endif
+    RayPairTest pair_tests[kMaxPacket];
+    for (int r = 0; r < kMaxPacket; ++r) pair_tests[r] = RayPairTest(tests[r]);
     if (ahead)
-        walk_packet<true>(bvh, pair_tests, live, 0.0, visit);
+        walk_packet<true>(bvh, pair_tests, live, lo, visit);
     else
-        walk_packet<false>(bvh, pair_tests, live, -kInfinity, visit);
+        walk_packet<false>(bvh, pair_tests, live, lo, visit);
 }
 
 }  // namespace strahl

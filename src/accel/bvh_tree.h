@@ -42,7 +42,7 @@ struct BvhTree {
 
 inline constexpr int kMaxLeafSize = 4;
 /// Most lines a packet walk (traverse_packet in accel/bvh_traversal.h) takes at once.
-inline constexpr int kMaxPacket = 4;
+inline constexpr int kMaxPacket = 16;
 
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.

@@ -2,6 +2,7 @@
 #include "geometry/triangle_mesh.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "accel/bvh_traversal.h"
@@ -168,9 +169,109 @@ Bounds bounds(const TriangleMesh& mesh) {
     return mesh.geometry->box;
 }
 
+namespace {
+
+/// A packet of parallel lines (a lattice's), sheared alike: one shear, an origin per line with
+/// its coordinates in the shear's axis order, laid out for SIMD loads.
+struct ParallelPacket {
+    ShearedRay shear;
+    Vec3 dir{0.0};
+    alignas(64) double origin[3][kMaxPacket] = {};
+};
+
+/// Whether the lines of `mask` are parallel (the same direction exactly) and can be sheared:
+/// then the watertight test runs on all of them at once.
+bool parallel_packet(const Ray* lines, const ShearedRay* sheared, unsigned mask,
+                     ParallelPacket& p) {
+    const int first = std::countr_zero(mask);
+    p.shear = sheared[first];
+    p.dir = lines[first].dir;
+    if (!p.shear.valid) return false;
+    const int axis[3] = {p.shear.kx, p.shear.ky, p.shear.kz};
+    for (int r = 0; r < kMaxPacket; ++r) {
+        if (!(mask >> r & 1u)) continue;
+        if (lines[r].dir != p.dir) return false;
+        for (int a = 0; a < 3; ++a) p.origin[a][r] = lines[r].origin[axis[a]];
+    }
+    return true;
+}
+
+#ifdef STRAHL_PACKET_SIMD
+
+/// The triangles [first, first + count) against the lines of `lines_in`, the lines in the lanes
+/// of V: intersect()'s arithmetic lane by lane, in its order, so the same crossings bit for bit.
+template <class V>
+[[gnu::always_inline]] inline void cross_leaf_lanes(const MeshGeometry& g, std::int32_t first,
+                                                    int count, const ParallelPacket& p,
+                                                    unsigned lines_in, CrossingList* const* out) {
+    constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
+    const ShearedRay& r = p.shear;
+    const V zero = V{} + 0.0;
+    for (std::int32_t k = first; k < first + count; ++k) {
+        const auto& c = g.corners[static_cast<size_t>(k)];
+        const CrossingKind kind = glm::dot(p.dir, glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0
+                                      ? CrossingKind::enter
+                                      : CrossingKind::exit;
+        for (int g0 = 0; g0 < kMaxPacket; g0 += kLanes) {
+            const unsigned group = lines_in >> g0 & ((1u << kLanes) - 1u);
+            if (group == 0) continue;
+            V o[3];
+            for (int a = 0; a < 3; ++a) __builtin_memcpy(&o[a], &p.origin[a][g0], sizeof(V));
+            // Each corner less the origin, in the shear's axes, then sheared: as in intersect().
+            V x[3], y[3], z[3];
+            for (int i = 0; i < 3; ++i) {
+                const Vec3& corner = c[static_cast<size_t>(i)];
+                z[i] = (zero + corner[r.kz]) - o[2];
+                x[i] = ((zero + corner[r.kx]) - o[0]) - r.sx * z[i];
+                y[i] = ((zero + corner[r.ky]) - o[1]) - r.sy * z[i];
+            }
+            const V &ax = x[0], &ay = y[0], &az = z[0], &bx = x[1], &by = y[1], &bz = z[1];
+            const V &cx = x[2], &cy = y[2], &cz = z[2];
+            const V u = cx * by - cy * bx;
+            const V v = ax * cy - ay * cx;
+            const V w = bx * ay - by * ax;
+            const unsigned negative = lane_bits<_CMP_LT_OQ>(u, zero) |
+                                      lane_bits<_CMP_LT_OQ>(v, zero) |
+                                      lane_bits<_CMP_LT_OQ>(w, zero);
+            const unsigned positive = lane_bits<_CMP_GT_OQ>(u, zero) |
+                                      lane_bits<_CMP_GT_OQ>(v, zero) |
+                                      lane_bits<_CMP_GT_OQ>(w, zero);
+            const V det = u + v + w;
+            // Not mixed, and not edge-on (a NaN det, like intersect's, is not edge-on).
+            unsigned hits = group & ~(negative & positive) & lane_bits<_CMP_NEQ_UQ>(det, zero);
+            if (hits == 0) continue;
+            double t[kLanes];
+            const V tv = (u * r.sz * az + v * r.sz * bz + w * r.sz * cz) / det;
+            __builtin_memcpy(t, &tv, sizeof tv);
+            for (; hits != 0; hits &= hits - 1) {
+                const int l = std::countr_zero(hits);
+                out[g0 + l]->push_back({t[l], kind, Part::surface, k});
+            }
+        }
+    }
+}
+
+__attribute__((target("avx2"))) void cross_leaf_avx2(const MeshGeometry& g, std::int32_t first,
+                                                     int count, const ParallelPacket& p,
+                                                     unsigned lines_in, CrossingList* const* out) {
+    cross_leaf_lanes<PacketLanes4>(g, first, count, p, lines_in, out);
+}
+
+__attribute__((target("avx512f"))) void cross_leaf_avx512(const MeshGeometry& g, std::int32_t first,
+                                                          int count, const ParallelPacket& p,
+                                                          unsigned lines_in,
+                                                          CrossingList* const* out) {
+    cross_leaf_lanes<PacketLanes8>(g, first, count, p, lines_in, out);
+}
+
+#endif
+
+}  // namespace
+
 void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lines, unsigned mask,
                CrossingList* const* out) {
     const MeshGeometry& g = *mesh.geometry;
+    if (mask == 0) return;
     ShearedRay sheared[kMaxPacket];
     size_t first_new[kMaxPacket] = {};
     for (int r = 0; r < kMaxPacket; ++r)
@@ -178,7 +279,21 @@ void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lin
             sheared[r] = shear(lines[r]);
             first_new[r] = out[r]->size();
         }
+    // A lattice's lines are parallel: their triangle tests share the shear and run in SIMD
+    // lanes, on the widest walk the processor has.
+    ParallelPacket packet;
+    PacketWalk lanes = PacketWalk::portable;
+#ifdef STRAHL_PACKET_SIMD
+    if (parallel_packet(lines, sheared, mask, packet))
+        lanes = std::min(packet_walk_limit, best_packet_walk());
+#endif
     traverse_packet(g.bvh, tests, mask, [&](std::int32_t first, int count, unsigned lines_in) {
+#ifdef STRAHL_PACKET_SIMD
+        if (lanes == PacketWalk::avx512)
+            return cross_leaf_avx512(g, first, count, packet, lines_in, out);
+        if (lanes == PacketWalk::avx2)
+            return cross_leaf_avx2(g, first, count, packet, lines_in, out);
+#endif
         for (std::int32_t k = first; k < first + count; ++k)
             for (int r = 0; r < kMaxPacket; ++r)
                 if (lines_in >> r & 1u) cross_triangle(g, k, lines[r], sheared[r], *out[r]);

@@ -94,10 +94,9 @@ void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int cou
         for (int r = 0; r < count; ++r) all_crossings(scene, bvh, lines[r], *out[r]);
         return;
     }
-    // Unused lanes repeat the first line, outside the mask.
-    RayBoxTest tests[kMaxPacket] = {RayBoxTest(lines[0]), RayBoxTest(lines[std::min(1, count - 1)]),
-                                    RayBoxTest(lines[std::min(2, count - 1)]),
-                                    RayBoxTest(lines[std::min(3, count - 1)])};
+    // Unused lanes repeat the last line, outside the mask.
+    RayBoxTest tests[kMaxPacket];
+    for (int r = 0; r < kMaxPacket; ++r) tests[r] = RayBoxTest(lines[std::min(r, count - 1)]);
     const unsigned all = (1u << count) - 1u;
     for (int r = 0; r < count; ++r) out[r]->clear();
     traverse_packet(*bvh, tests, all, [&](std::int32_t first, int n, unsigned mask) {
