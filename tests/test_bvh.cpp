@@ -80,6 +80,46 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
     }
     CHECK(bad_pair == 0);
     CHECK(visited == bvh.pairs.size());  // one pair per interior node, all reached
+
+    // The quads: every leaf reached exactly once, each child's box holding what lies below it,
+    // 2 to 4 children in use and the unused slots empty, every quad reached once.
+    std::vector<int> leaf_seen(bvh.order.size(), 0), quad_seen(bvh.quads.size(), 0);
+    int bad_quad = 0;
+    struct Below {
+        std::int32_t quad;
+        Bounds box;  // the box its parent holds for it
+    };
+    std::vector<Below> quads{{0, bvh.nodes[0].box}};
+    while (!quads.empty()) {
+        Below b = quads.back();
+        quads.pop_back();
+        REQUIRE(static_cast<size_t>(b.quad) < bvh.quads.size());
+        ++quad_seen[static_cast<size_t>(b.quad)];
+        const BvhQuad& q = bvh.quads[static_cast<size_t>(b.quad)];
+        bad_quad += q.slots >= 2 && q.slots <= 4 ? 0 : 1;
+        for (int c = 0; c < 4; ++c) {
+            Bounds box{Vec3{q.lo[0][c], q.lo[1][c], q.lo[2][c]},
+                       Vec3{q.hi[0][c], q.hi[1][c], q.hi[2][c]}};
+            if (c >= q.slots) {
+                bad_quad += box.empty() ? 0 : 1;
+                continue;
+            }
+            bad_quad += contains(b.box, box) ? 0 : 1;
+            if (q.count[c] == 0) {
+                quads.push_back({q.index[c], box});
+                continue;
+            }
+            for (int k = q.index[c]; k < q.index[c] + q.count[c]; ++k) {
+                REQUIRE(static_cast<size_t>(k) < bvh.order.size());
+                ++leaf_seen[static_cast<size_t>(k)];
+                bad_quad += contains(box, bounds(bvh.shapes[static_cast<size_t>(k)])) ? 0 : 1;
+            }
+        }
+    }
+    CHECK(bad_quad == 0);
+    CHECK(std::all_of(leaf_seen.begin(), leaf_seen.end(), [](int c) { return c == 1; }));
+    CHECK(std::all_of(quad_seen.begin(), quad_seen.end(), [](int c) { return c == 1; }));
+    CHECK(bvh.quads.size() <= bvh.pairs.size());
 }
 
 /// The structural invariants of a built tree, walked from the root. Returns the depth found.
@@ -442,6 +482,15 @@ void check_spd_scene(const char* name) {
 }
 
 void check_random_scene(int count) {
+    // The single-ray walk runs over the quads in AVX2 where the processor has it, and in
+    // portable code: both must give the loop's answers.
+    const SimdLevel level = GENERATE(SimdLevel::avx2, SimdLevel::portable);
+    simd_level_limit = level;
+    INFO("widest walk allowed: " << static_cast<int>(level) << " of "
+                                 << static_cast<int>(best_simd_level()));
+    struct Restore {
+        ~Restore() { simd_level_limit = SimdLevel::avx512; }
+    } restore;
     Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));
     Bvh bvh = build_bvh(scene.primitives);
     // The plane and the infinite cylinder are outside the tree, and only they.
@@ -632,10 +681,10 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     // Volume mode walks neighbouring lattice lines together (traverse_packet); every line must
     // get exactly what it gets alone, meshes and unbounded primitives included, with the
     // AVX-512 and AVX2 walks (where the processor has them) and the portable one.
-    const PacketWalk walk = GENERATE(PacketWalk::avx512, PacketWalk::avx2, PacketWalk::portable);
-    packet_walk_limit = walk;
+    const SimdLevel walk = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    simd_level_limit = walk;
     INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
-                                 << static_cast<int>(best_packet_walk()));
+                                 << static_cast<int>(best_simd_level()));
     Scene scene = random_scene(300, 4242);
     Bvh bvh = build_bvh(scene.primitives);
     std::mt19937_64 rng(99);
@@ -665,7 +714,7 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
             crossed += alone.size() > 2 ? 1 : 0;  // more than the plane's two
         }
     }
-    packet_walk_limit = PacketWalk::avx512;
+    simd_level_limit = SimdLevel::avx512;
     CHECK(differ == 0);
     CHECK(crossed > 1000);
 }

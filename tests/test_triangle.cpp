@@ -664,10 +664,10 @@ TEST_CASE("triangle mesh: parallel lines in a packet get each line's own crossin
     // Volume mode's lattice lines are parallel: the packet query tests them against each
     // triangle in SIMD lanes (AVX-512, AVX2) and must give, bit for bit, what each line gets
     // alone, here for lines aimed exactly at vertices and edge points, and for lattice rows.
-    const PacketWalk walk = GENERATE(PacketWalk::avx512, PacketWalk::avx2, PacketWalk::portable);
-    packet_walk_limit = walk;
+    const SimdLevel walk = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    simd_level_limit = walk;
     INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
-                                 << static_cast<int>(best_packet_walk()));
+                                 << static_cast<int>(best_simd_level()));
     Mesh m = icosphere(3);
     const TriangleMesh shape = m.shape();
     std::vector<Vec3> targets = m.vertices;
@@ -706,7 +706,7 @@ TEST_CASE("triangle mesh: parallel lines in a packet get each line's own crossin
             crossed += alone.empty() ? 0 : 1;
         }
     }
-    packet_walk_limit = PacketWalk::avx512;
+    simd_level_limit = SimdLevel::avx512;
     CHECK(differ == 0);
     CHECK(crossed > packets * kMaxPacket / 4);
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -10,6 +11,10 @@
 #include "accel/bvh_tree.h"
 #include "core/range.h"
 #include "core/ray.h"
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
 
 namespace strahl {
 
@@ -112,6 +117,49 @@ struct RayPairTest {
     }
 };
 
+/// Which instructions the walks use: portable code (SSE2 pairs at most), or the lanes of AVX2
+/// (four doubles) or AVX-512 (eight) registers, each in functions built for them alone. Every
+/// level gives the same answers, bit for bit.
+enum class SimdLevel { portable, avx2, avx512 };
+
+/// The widest level this processor runs, asked once.
+inline SimdLevel best_simd_level() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    static const SimdLevel best = __builtin_cpu_supports("avx512f") ? SimdLevel::avx512
+                                  : __builtin_cpu_supports("avx2")  ? SimdLevel::avx2
+                                                                    : SimdLevel::portable;
+    return best;
+#else
+    return SimdLevel::portable;
+#endif
+}
+
+/// The widest level the walks may use. Tests lower it to check the narrower walks, which must
+/// give the same answers.
+inline SimdLevel simd_level_limit = SimdLevel::avx512;
+
+using PacketLanes4 = double __attribute__((vector_size(32)));
+using PacketLanes8 = double __attribute__((vector_size(64)));
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define STRAHL_PACKET_SIMD 1
+
+/// Bit l set where lane l of a and b compare true by kCmp (_CMP_LE_OQ, ...), as the scalar
+/// comparison would (the ordered predicates are false for a NaN): one compare into a mask.
+/// By reference, so that callers built without the instruction set pass no such registers.
+template <int kCmp>
+__attribute__((target("avx2"))) inline unsigned lane_bits(const PacketLanes4& a,
+                                                          const PacketLanes4& b) {
+    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, kCmp)));
+}
+template <int kCmp>
+__attribute__((target("avx512f"))) inline unsigned lane_bits(const PacketLanes8& a,
+                                                             const PacketLanes8& b) {
+    return _mm512_cmp_pd_mask(a, b, kCmp);
+}
+
+#endif
+
 /// The walk below the root, for rays that start at t >= 0 (kForward) or not, nearer child
 /// first (kOrdered, for the nearest hit) or in any order (shadow rays, crossings).
 template <bool kForward, bool kOrdered, class Visit>
@@ -150,6 +198,114 @@ void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, c
     }
 }
 
+/// traverse_pairs over the collapsed tree (BvhTree::quads): the four children of a node against
+/// the ray in the four lanes of PacketLanes4 (one AVX2 register where kAvx2, else SSE2 halves),
+/// with RayPairTest::hits's arithmetic, so the same boxes are entered at the same distances.
+/// kOrdered pushes the children met farthest first, so the nearest is visited next.
+template <bool kForward, bool kOrdered, bool kAvx2, class Visit>
+[[gnu::always_inline]] inline void walk_quads(const BvhTree& bvh, const RayBoxTest& test,
+                                              double t_root, const Range& range, Visit&& visit) {
+    using V = PacketLanes4;
+    V origin[3], inv_dir[3];
+    std::size_t near_offset[3], far_offset[3];
+    for (int a = 0; a < 3; ++a) {
+        origin[a] = V{} + test.origin[a];
+        inv_dir[a] = V{} + test.inv_dir[a];
+        std::size_t lo = offsetof(BvhQuad, lo) + sizeof(V) * static_cast<std::size_t>(a);
+        std::size_t hi = offsetof(BvhQuad, hi) + sizeof(V) * static_cast<std::size_t>(a);
+        near_offset[a] = test.negative[a] ? hi : lo;
+        far_offset[a] = test.negative[a] ? lo : hi;
+    }
+    const V zero = V{} + 0.0;
+    const V far_widen = zero + RayBoxTest::kFarWiden;
+    const V near_widen = zero + RayBoxTest::kNearWiden;
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        double t_enter;
+    };
+    // Each level pushes at most three entries beyond the one it pops.
+    Entry stack[512];
+    int top = 0;
+    stack[top++] = {0, 0, t_root};
+    while (top > 0) {
+        Entry e = stack[--top];
+        if (e.t_enter > range.hi) continue;
+        if (e.count > 0) {
+            if (!visit(e.index, e.count)) return;
+            continue;
+        }
+        const BvhQuad& q = bvh.quads[static_cast<size_t>(e.index)];
+        const char* base = reinterpret_cast<const char*>(&q);
+        V t_lo = zero + range.lo, t_hi = zero + range.hi;
+        for (int a = 0; a < 3; ++a) {
+            V near, far;
+            __builtin_memcpy(&near, base + near_offset[a], sizeof near);
+            __builtin_memcpy(&far, base + far_offset[a], sizeof far);
+            V t0 = (near - origin[a]) * inv_dir[a];
+            V t1 = (far - origin[a]) * inv_dir[a];
+            if constexpr (kForward) {
+                t1 *= far_widen;
+            } else {
+                t0 *= t0 > zero ? near_widen : far_widen;
+                t1 *= t1 > zero ? far_widen : near_widen;
+            }
+            t_lo = t0 > t_lo ? t0 : t_lo;
+            t_hi = t1 < t_hi ? t1 : t_hi;
+        }
+        unsigned mask;
+#ifdef STRAHL_PACKET_SIMD
+        if constexpr (kAvx2) {
+            mask = lane_bits<_CMP_LE_OQ>(t_lo, t_hi);
+        } else
+#endif
+        {
+            auto in = t_lo <= t_hi;
+            mask = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+        }
+        mask &= (1u << q.slots) - 1u;
+        if (mask == 0) continue;
+        double t[4];
+        __builtin_memcpy(t, &t_lo, sizeof t);
+        int child[4], n = 0;
+        for (; mask != 0; mask &= mask - 1) {
+            int c = std::countr_zero(mask);
+            // Insertion by distance, farthest first (ties keep the slot order).
+            int k = n++;
+            if constexpr (kOrdered)
+                for (; k > 0 && t[child[k - 1]] < t[c]; --k) child[k] = child[k - 1];
+            child[k] = c;
+        }
+        for (int k = 0; k < n; ++k) {
+            int c = child[k];
+            stack[top++] = {q.index[c], q.count[c], t[c]};
+        }
+    }
+}
+
+#ifdef STRAHL_PACKET_SIMD
+template <bool kForward, bool kOrdered, class Visit>
+__attribute__((target("avx2"))) void walk_quads_avx2(const BvhTree& bvh, const RayBoxTest& test,
+                                                     double t_root, const Range& range,
+                                                     Visit&& visit) {
+    walk_quads<kForward, kOrdered, true>(bvh, test, t_root, range, visit);
+}
+#endif
+
+/// The walk below the root: over the quads where the tree has them, in AVX2 where the
+/// processor has it, else over the pairs.
+template <bool kForward, bool kOrdered, class Visit>
+void walk_below_root(const BvhTree& bvh, const RayBoxTest& test, double t_root, const Range& range,
+                     Visit&& visit) {
+    if (bvh.quads.empty())
+        return traverse_pairs<kForward, kOrdered>(bvh, test, t_root, range, visit);
+#ifdef STRAHL_PACKET_SIMD
+    if (std::min(simd_level_limit, best_simd_level()) >= SimdLevel::avx2)
+        return walk_quads_avx2<kForward, kOrdered>(bvh, test, t_root, range, visit);
+#endif
+    walk_quads<kForward, kOrdered, false>(bvh, test, t_root, range, visit);
+}
+
 /// Visits every leaf whose box the ray meets within `range`. `visit(first, count)` gets a
 /// leaf's slice of BvhTree::order and returns false to stop the walk. `range` is re-read at every
 /// step, so a visitor that shrinks range.hi prunes the rest. kOrdered visits nearer children
@@ -166,9 +322,9 @@ void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& vi
         return;
     }
     if (range.lo >= 0.0)
-        traverse_pairs<true, kOrdered>(bvh, test, t_root, range, visit);
+        walk_below_root<true, kOrdered>(bvh, test, t_root, range, visit);
     else
-        traverse_pairs<false, kOrdered>(bvh, test, t_root, range, visit);
+        walk_below_root<false, kOrdered>(bvh, test, t_root, range, visit);
 }
 
 /// traverse_packet's walk below the root. Every line's slab test runs at every node, whether
@@ -206,47 +362,7 @@ void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned liv
     }
 }
 
-/// Which packet walk traverse_packet takes: the portable one above, or the lines in the lanes of
-/// AVX2 (two registers of four) or AVX-512 (one of eight) registers. All give the same masks,
-/// bit for bit.
-enum class PacketWalk { portable, avx2, avx512 };
-
-/// The widest walk this processor runs, asked once.
-inline PacketWalk best_packet_walk() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-    static const PacketWalk best = __builtin_cpu_supports("avx512f") ? PacketWalk::avx512
-                                   : __builtin_cpu_supports("avx2")  ? PacketWalk::avx2
-                                                                     : PacketWalk::portable;
-    return best;
-#else
-    return PacketWalk::portable;
-#endif
-}
-
-/// The widest walk traverse_packet may take. Tests lower it to check the narrower walks, which
-/// must give the same answers.
-inline PacketWalk packet_walk_limit = PacketWalk::avx512;
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define STRAHL_PACKET_SIMD 1
-#include <immintrin.h>
-
-using PacketLanes4 = double __attribute__((vector_size(32)));
-using PacketLanes8 = double __attribute__((vector_size(64)));
-
-/// Bit l set where lane l of a and b compare true by kCmp (_CMP_LE_OQ, ...), as the scalar
-/// comparison would (the ordered predicates are false for a NaN): one compare into a mask.
-/// By reference, so that callers built without the instruction set pass no such registers.
-template <int kCmp>
-__attribute__((target("avx2"))) inline unsigned lane_bits(const PacketLanes4& a,
-                                                          const PacketLanes4& b) {
-    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, kCmp)));
-}
-template <int kCmp>
-__attribute__((target("avx512f"))) inline unsigned lane_bits(const PacketLanes8& a,
-                                                             const PacketLanes8& b) {
-    return _mm512_cmp_pd_mask(a, b, kCmp);
-}
+#ifdef STRAHL_PACKET_SIMD
 
 /// walk_packet with the lines in the lanes of `kGroups` registers of type V: the same
 /// arithmetic as RayPairTest::hits, lane by lane (so the same masks, bit for bit), for a
@@ -356,15 +472,15 @@ void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask,
     }
     const double lo = ahead ? 0.0 : -kInfinity;
 #ifdef STRAHL_PACKET_SIMD
-    const PacketWalk walk = std::min(packet_walk_limit, best_packet_walk());
-    if (walk == PacketWalk::avx512) {
+    const SimdLevel walk = std::min(simd_level_limit, best_simd_level());
+    if (walk == SimdLevel::avx512) {
         if (ahead)
             walk_packet_avx512<true>(bvh, tests, live, lo, visit);
         else
             walk_packet_avx512<false>(bvh, tests, live, lo, visit);
         return;
     }
-    if (walk == PacketWalk::avx2) {
+    if (walk == SimdLevel::avx2) {
         if (ahead)
             walk_packet_avx2<true>(bvh, tests, live, lo, visit);
         else

@@ -282,16 +282,16 @@ void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lin
     // A lattice's lines are parallel: their triangle tests share the shear and run in SIMD
     // lanes, on the widest walk the processor has.
     ParallelPacket packet;
-    PacketWalk lanes = PacketWalk::portable;
+    SimdLevel lanes = SimdLevel::portable;
 #ifdef STRAHL_PACKET_SIMD
     if (parallel_packet(lines, sheared, mask, packet))
-        lanes = std::min(packet_walk_limit, best_packet_walk());
+        lanes = std::min(simd_level_limit, best_simd_level());
 #endif
     traverse_packet(g.bvh, tests, mask, [&](std::int32_t first, int count, unsigned lines_in) {
 #ifdef STRAHL_PACKET_SIMD
-        if (lanes == PacketWalk::avx512)
+        if (lanes == SimdLevel::avx512)
             return cross_leaf_avx512(g, first, count, packet, lines_in, out);
-        if (lanes == PacketWalk::avx2)
+        if (lanes == SimdLevel::avx2)
             return cross_leaf_avx2(g, first, count, packet, lines_in, out);
 #endif
         for (std::int32_t k = first; k < first + count; ++k)

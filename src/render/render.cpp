@@ -72,7 +72,10 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     auto render_tiles = [&](size_t id) {
         std::vector<std::int32_t> occluders(
             scene.lights.size() * static_cast<size_t>(settings.max_depth + 1), -1);
-        TraceContext ctx{scene, counts[id], &bvh, occluders.data()};
+        // Counted here and handed over at the end: every ray counts, and the threads' counters
+        // side by side in `counts` would share a cache line and slow each other down.
+        RayCounts local;
+        TraceContext ctx{scene, local, &bvh, occluders.data()};
         const double inv_samples = 1.0 / static_cast<double>(samples.size());
         for (size_t t = next_tile++; t < tiles.size(); t = next_tile++) {
             if (failed.load(std::memory_order_relaxed)) break;
@@ -91,6 +94,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             }
             pixels_done += static_cast<long long>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
         }
+        counts[id] = local;
     };
     auto worker = [&](size_t id) {
         try {
