@@ -718,3 +718,93 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     CHECK(differ == 0);
     CHECK(crossed > 1000);
 }
+
+TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[bvh]") {
+    // Renders trace neighbouring camera rays, and then their shadow rays toward each light, as
+    // packets (closest_hits, shadow_transmissions): every ray must get what it gets alone,
+    // with transparent surfaces, stale shadow caches, and at every SIMD level.
+    const SimdLevel level = GENERATE(SimdLevel::avx2, SimdLevel::portable);
+    simd_level_limit = level;
+    INFO("widest walk allowed: " << static_cast<int>(level) << " of "
+                                 << static_cast<int>(best_simd_level()));
+    struct Restore {
+        ~Restore() { simd_level_limit = SimdLevel::avx512; }
+    } restore;
+    const bool spd = GENERATE(true, false);
+    Scene scene = spd ? load_scene(spd_scene("balls-s3.nff").string()) : random_scene(300, 4343);
+    if (spd) {
+        // SPD has one material for all the balls: a glass one for every third ball.
+        Material glass = scene.materials.back();
+        glass.transparency = 0.5;
+        scene.materials.push_back(glass);
+        int ball = 0;
+        for (Primitive& p : scene.primitives)
+            if (std::holds_alternative<Sphere>(p.shape) && ball++ % 3 == 0)
+                p.material = static_cast<int>(scene.materials.size() - 1);
+    } else {
+        for (size_t m = 1; m < scene.materials.size(); m += 2)
+            scene.materials[m].transparency = 0.5;
+    }
+    const Bvh bvh = build_bvh(scene.primitives);
+    // Aimed at the balls, not at SPD's backdrop, which is far larger.
+    Bounds box = scene_bounds(scene);
+    if (spd) {
+        box = Bounds{};
+        for (const Primitive& p : scene.primitives)
+            if (std::holds_alternative<Sphere>(p.shape)) box.expand(bounds(p.shape));
+    }
+    const double radius = glm::length(box.extent());
+    std::mt19937_64 rng(spd ? 7 : 8);
+    int differ = 0, hits = 0, shadowed = 0, partly_lit = 0;
+    std::int32_t cache[kRayPacket] = {-1, -1, -1, -1};
+    std::string first_failure;
+    for (int bundle = 0; bundle < 2000; ++bundle) {
+        const int n = 1 + bundle % kRayPacket;
+        Ray rays[kRayPacket];
+        // Even bundles: neighbouring rays from one eye; odd ones: any rays at all.
+        const Vec3 eye = box.center() + radius * random_unit(rng);
+        const Vec3 target = random_in(box, rng);
+        const Vec3 side = glm::normalize(glm::cross(target - eye, random_unit(rng)));
+        for (int r = 0; r < n; ++r)
+            rays[r] = bundle % 2 == 0 ? Ray{eye, target + 0.002 * radius * r * side - eye}
+                                      : random_ray(box, bundle * 4 + r, rng);
+        std::optional<Hit> got[kRayPacket];
+        closest_hits(scene, bvh, rays, n, got);
+        Ray shadow[kRayPacket];
+        Range ranges[kRayPacket];
+        std::int32_t* occluders[kRayPacket];
+        for (int r = 0; r < n; ++r) {
+            auto ref = closest_hit(scene, &bvh, rays[r], Range::forward());
+            bool same_hit =
+                ref.has_value() == got[r].has_value() &&
+                (!ref || (ref->t == got[r]->t && ref->part == got[r]->part &&
+                          ref->element == got[r]->element && ref->prim == got[r]->prim));
+            if (!same_hit && first_failure.empty())
+                first_failure = "closest_hits differs: " + describe(rays[r]);
+            differ += same_hit ? 0 : 1;
+            hits += ref ? 1 : 0;
+            // Shadow rays over part of the ray (to short of its hit) or all of it.
+            shadow[r] = rays[r];
+            ranges[r] = Range{0.0, ref && bundle % 3 != 0 ? 0.5 * ref->t : kInfinity};
+            occluders[r] = bundle % 5 == 0 ? nullptr : &cache[r];
+        }
+        double passed[kRayPacket];
+        shadow_transmissions(scene, bvh, shadow, ranges, n, occluders, passed);
+        for (int r = 0; r < n; ++r) {
+            double alone = shadow_transmission(scene, &bvh, shadow[r], ranges[r]);
+            if (alone != passed[r] && first_failure.empty())
+                first_failure = "shadow_transmissions differs: " + describe(shadow[r]);
+            differ += alone == passed[r] ? 0 : 1;
+            shadowed += alone == 0.0 ? 1 : 0;
+            partly_lit += alone > 0.0 && alone < 1.0 ? 1 : 0;
+        }
+    }
+    INFO(first_failure);
+    INFO((spd ? "SPD balls: " : "random scene: ")
+         << hits << " hits, " << shadowed << " shadowed, " << partly_lit << " partly lit");
+    CHECK(differ == 0);
+    // Guard the test: rays hit, are blocked, and pass through glass.
+    CHECK(hits > 1000);
+    CHECK(shadowed > 500);
+    CHECK(partly_lit > 50);
+}

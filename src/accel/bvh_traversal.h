@@ -447,6 +447,119 @@ __attribute__((target("avx512f"))) void walk_packet_avx512(const BvhTree& bvh,
 }
 #endif
 
+/// Up to four rays starting at t = 0 (neighbouring camera rays, or their shadow rays toward
+/// one light) walking the pairs together, one ray per lane of PacketLanes4: each child box
+/// against each ray with RayPairTest::hits<true>'s arithmetic and the ray's own far end
+/// t_hi[r]. The visitor may shrink t_hi (nearest hits), re-read at every step, and returns the
+/// rays it is done with (a shadow ray found blocked), which walk no further. kOrdered takes
+/// first the child nearer to the first ray that meets both.
+template <bool kOrdered, bool kAvx2, class Visit>
+[[gnu::always_inline]] inline void walk_rays(const BvhTree& bvh, const RayBoxTest* tests,
+                                             const double* t_hi, unsigned live, Visit&& visit) {
+    using V = PacketLanes4;
+    using M = long long __attribute__((vector_size(32)));
+    V origin[3], inv_dir[3];
+    M negative[3];
+    for (int a = 0; a < 3; ++a)
+        for (int l = 0; l < 4; ++l) {
+            origin[a][l] = tests[l].origin[a];
+            inv_dir[a][l] = tests[l].inv_dir[a];
+            negative[a][l] = tests[l].negative[a] ? -1 : 0;
+        }
+    const V zero = V{} + 0.0;
+    const V far_widen = zero + RayBoxTest::kFarWiden;
+    struct Entry {
+        std::int32_t index;
+        std::uint16_t count;
+        std::uint16_t mask;
+    };
+    Entry stack[256];
+    int top = 0;
+    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
+    while (top > 0) {
+        Entry e = stack[--top];
+        const unsigned mask = e.mask & live;
+        if (mask == 0) continue;
+        if (e.count > 0) {
+            live &= ~visit(e.index, e.count, mask);
+            if (live == 0) return;
+            continue;
+        }
+        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
+        V hi;
+        __builtin_memcpy(&hi, t_hi, sizeof hi);
+        unsigned m[2];
+        V enter[2];
+        for (int c = 0; c < 2; ++c) {
+            V t_lo = zero, t_far = hi;
+            for (int a = 0; a < 3; ++a) {
+                V t_box_lo = (zero + p.lo[a][c] - origin[a]) * inv_dir[a];
+                V t_box_hi = (zero + p.hi[a][c] - origin[a]) * inv_dir[a];
+                V t0 = negative[a] ? t_box_hi : t_box_lo;
+                V t1 = (negative[a] ? t_box_lo : t_box_hi) * far_widen;
+                t_lo = t0 > t_lo ? t0 : t_lo;
+                t_far = t1 < t_far ? t1 : t_far;
+            }
+#ifdef STRAHL_PACKET_SIMD
+            if constexpr (kAvx2) {
+                m[c] = lane_bits<_CMP_LE_OQ>(t_lo, t_far) & mask;
+            } else
+#endif
+            {
+                M in = t_lo <= t_far;
+                m[c] =
+                    static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8)) &
+                    mask;
+            }
+            enter[c] = t_lo;
+        }
+        int near = 0;
+        if (kOrdered && (m[0] & m[1])) {
+            int l = std::countr_zero(m[0] & m[1]);
+            near = enter[1][l] < enter[0][l] ? 1 : 0;
+        } else if (kOrdered && m[1] && !m[0]) {
+            near = 1;
+        }
+        for (int c : {1 - near, near})
+            if (m[c]) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(m[c])};
+    }
+}
+
+#ifdef STRAHL_PACKET_SIMD
+template <bool kOrdered, class Visit>
+__attribute__((target("avx2"))) void walk_rays_avx2(const BvhTree& bvh, const RayBoxTest* tests,
+                                                    const double* t_hi, unsigned live,
+                                                    Visit&& visit) {
+    walk_rays<kOrdered, true>(bvh, tests, t_hi, live, visit);
+}
+#endif
+
+/// Up to four rays (bits of `live`; tests[r] = RayBoxTest(ray r), four entries) from t = 0 to
+/// t_hi[r] walking the tree together: `visit(first, count, mask)` gets each leaf with the rays
+/// that meet its box within their current ranges (for every ray every leaf its own walk,
+/// traverse, would reach) and returns the rays that are done.
+template <bool kOrdered, class Visit>
+void traverse_rays(const BvhTree& bvh, const RayBoxTest* tests, const double* t_hi, unsigned live,
+                   Visit&& visit) {
+    if (bvh.nodes.empty() || live == 0) return;
+    unsigned in_root = 0;
+    for (int r = 0; r < 4; ++r) {
+        double t;
+        if ((live >> r & 1u) && tests[r].hits(bvh.nodes[0].box, 0.0, t_hi[r], t))
+            in_root |= 1u << r;
+    }
+    if (in_root == 0) return;
+    if (bvh.nodes[0].count > 0) {
+        visit(bvh.nodes[0].offset, bvh.nodes[0].count, in_root);
+        return;
+    }
+#ifdef STRAHL_PACKET_SIMD
+    if (std::min(simd_level_limit, best_simd_level()) >= SimdLevel::avx2)
+        return walk_rays_avx2<kOrdered>(bvh, tests, t_hi, in_root, visit);
+#endif
+    walk_rays<kOrdered, false>(bvh, tests, t_hi, in_root, visit);
+}
+
 /// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's
 /// neighbouring lattice lines, which meet nearly the same nodes. A node is entered while any
 /// line of `mask` meets its box, and `visit(first, count, mask)` gets each leaf with the lines

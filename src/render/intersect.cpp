@@ -2,6 +2,7 @@
 #include "render/intersect.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "accel/bvh_traversal.h"
 
@@ -71,6 +72,95 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         return true;
     });
     return passed;
+}
+
+namespace {
+
+/// The four slab tests of a packet; unused lanes repeat the last ray, outside every mask.
+void packet_tests(const Ray* rays, int count, RayBoxTest* tests) {
+    for (int r = 0; r < kRayPacket; ++r) tests[r] = RayBoxTest(rays[std::min(r, count - 1)]);
+}
+
+}  // namespace
+
+void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count,
+                  std::optional<Hit>* out) {
+    RayBoxTest tests[kRayPacket];
+    packet_tests(rays, count, tests);
+    double t_hi[kRayPacket];
+    for (int r = 0; r < kRayPacket; ++r) t_hi[r] = kInfinity;
+    for (int r = 0; r < count; ++r) out[r].reset();
+    traverse_rays<true>(
+        bvh, tests, t_hi, (1u << count) - 1u, [&](std::int32_t first, int n, unsigned mask) {
+            for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + n); ++k)
+                for (unsigned m = mask; m != 0; m &= m - 1) {
+                    const int r = std::countr_zero(m);
+                    if (auto hit = first_hit(bvh.shapes[k], rays[r], Range{0.0, t_hi[r]})) {
+                        t_hi[r] = hit->t;
+                        out[r] = *hit;
+                        out[r]->prim = bvh.order[k];
+                    }
+                }
+            return 0u;
+        });
+    for (int r = 0; r < count; ++r)
+        for (std::int32_t i : bvh.unbounded)
+            if (auto hit = first_hit(scene.primitives[static_cast<size_t>(i)].shape, rays[r],
+                                     Range{0.0, t_hi[r]})) {
+                t_hi[r] = hit->t;
+                out[r] = *hit;
+                out[r]->prim = i;
+            }
+}
+
+void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, const Range* ranges,
+                          int count, std::int32_t* const* occluders, double* passed) {
+    // First each ray's cached blocker, as shadow_transmission does.
+    unsigned open = 0;
+    for (int r = 0; r < count; ++r) {
+        std::int32_t* occluder = occluders[r];
+        passed[r] = 1.0;
+        if (occluder && *occluder >= 0 &&
+            first_hit(scene.primitives[static_cast<size_t>(*occluder)].shape, rays[r], ranges[r]))
+            passed[r] = 0.0;
+        else
+            open |= 1u << r;
+    }
+    RayBoxTest tests[kRayPacket];
+    packet_tests(rays, count, tests);
+    double t_hi[kRayPacket];
+    for (int r = 0; r < kRayPacket; ++r) t_hi[r] = r < count ? ranges[r].hi : 0.0;
+    unsigned alone = 0;  // rays that met a transparent surface
+    auto meet = [&](std::int32_t i, const Shape& shape, int r) {
+        if (!first_hit(shape, rays[r], ranges[r])) return false;
+        const Material& m =
+            scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
+        if (m.transparency > 0.0) {
+            alone |= 1u << r;
+        } else {
+            passed[r] = 0.0;
+            if (occluders[r]) *occluders[r] = i;
+        }
+        return true;
+    };
+    traverse_rays<false>(bvh, tests, t_hi, open, [&](std::int32_t first, int n, unsigned mask) {
+        unsigned done = 0;
+        for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + n); ++k)
+            for (unsigned m = mask & ~done; m != 0; m &= m - 1) {
+                const int r = std::countr_zero(m);
+                if (meet(bvh.order[k], bvh.shapes[k], r)) done |= 1u << r;
+            }
+        return done;
+    });
+    for (int r = 0; r < count; ++r) {
+        if (!(open >> r & 1u) || passed[r] == 0.0 || (alone >> r & 1u)) continue;
+        for (std::int32_t i : bvh.unbounded)
+            if (meet(i, scene.primitives[static_cast<size_t>(i)].shape, r)) break;
+    }
+    // Through glass, the order of the crossings decides the last bit: those rays go alone.
+    for (int r = 0; r < count; ++r)
+        if (alone >> r & 1u)
+            passed[r] = shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r]);
 }
 
 namespace {

@@ -27,6 +27,23 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
                            std::int32_t* occluder = nullptr);
 
+/// Most rays closest_hits and shadow_transmissions take at once.
+inline constexpr int kRayPacket = 4;
+
+/// closest_hit(scene, &bvh, rays[r], Range::forward()) for `count` (at most kRayPacket) rays
+/// at once, into out[r]: neighbouring camera rays walk the BVH together
+/// (accel/bvh_traversal.h, traverse_rays). The same nearest hits; of two primitives hit at
+/// exactly one distance, either may be named.
+void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count,
+                  std::optional<Hit>* out);
+
+/// shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r]) for `count` (at most
+/// kRayPacket) rays from t = 0 at once, into passed[r]: the shadow rays of neighbouring
+/// points toward one light walk together, each stopping at its first opaque blocker. A ray
+/// that meets a transparent surface is finished alone, so the result is the same.
+void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, const Range* ranges,
+                          int count, std::int32_t* const* occluders, double* passed);
+
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive
 /// order), each tagged with its primitive.
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out);

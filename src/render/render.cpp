@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/camera.h"
+#include "render/intersect.h"
 #include "render/sampling.h"
 #include "render/whitted.h"
 
@@ -81,16 +82,33 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             if (failed.load(std::memory_order_relaxed)) break;
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
             const Tile& tile = tiles[t];
+            // The tile's camera rays, pixel by pixel and sample by sample, in packets of
+            // neighbours; each pixel adds its samples up in their order.
+            Ray rays[kRayPacket];
+            Color colors[kRayPacket];
+            int pixel_of[kRayPacket];
+            int n = 0;
+            const int tile_width = tile.x1 - tile.x0;
+            std::vector<Color> sums(static_cast<size_t>(tile_width));
+            const double weights[kRayPacket] = {1.0, 1.0, 1.0, 1.0};
+            auto flush = [&] {
+                trace_rays(ctx, rays, n, 1, weights, colors);
+                for (int k = 0; k < n; ++k) sums[static_cast<size_t>(pixel_of[k])] += colors[k];
+                n = 0;
+            };
             for (int y = tile.y0; y < tile.y1; ++y) {
-                for (int x = tile.x0; x < tile.x1; ++x) {
-                    Color sum{0.0};
+                std::fill(sums.begin(), sums.end(), Color{0.0});
+                for (int x = tile.x0; x < tile.x1; ++x)
                     for (const Vec2& s : samples) {
-                        Ray ray = camera_ray(rig, x + s.x, y + s.y);
+                        rays[n] = camera_ray(rig, x + s.x, y + s.y);
+                        pixel_of[n++] = x - tile.x0;
                         ++ctx.counts.camera;
-                        sum += trace(ctx, ray, 1, 1.0);
+                        if (n == kRayPacket) flush();
                     }
-                    result.image.set(x - region.x0, y - region.y0, sum * inv_samples);
-                }
+                if (n > 0) flush();
+                for (int x = tile.x0; x < tile.x1; ++x)
+                    result.image.set(x - region.x0, y - region.y0,
+                                     sums[static_cast<size_t>(x - tile.x0)] * inv_samples);
             }
             pixels_done += static_cast<long long>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
         }

@@ -12,6 +12,54 @@ namespace strahl {
 
 namespace {
 
+/// The shadow ray toward one light from a shading point, if the surface faces the light (SPD's
+/// rule: no shadow ray otherwise, and no direct light whatever lies between).
+struct ShadowSetup {
+    Vec3 l{0.0};  ///< unit direction to the light
+    double n_dot_l = 0.0;
+    bool cast = false;
+    Ray ray;
+    Range range;  ///< for point lights up to just short of the light (ray.dir reaches it at 1)
+};
+
+ShadowSetup shadow_setup(const Light& light, const SurfacePoint& sp) {
+    ShadowSetup s;
+    Vec3 to_light;
+    double reach;
+    if (light.kind == LightKind::point) {
+        to_light = light.position - sp.point;
+        reach = 1.0 - kShadowEps;
+    } else {
+        to_light = -light.direction;
+        reach = kInfinity;
+    }
+    s.l = glm::normalize(to_light);
+    s.n_dot_l = glm::dot(sp.shading, s.l);
+    if (s.n_dot_l <= 0.0) return s;
+    Vec3 origin = offset_origin(sp.point, sp.facing, s.l);
+    s.cast = true;
+    s.ray = Ray{origin, light.kind == LightKind::point ? light.position - origin : s.l};
+    s.range = Range{0.0, reach};
+    return s;
+}
+
+/// The Lambert and Phong terms of one light that lets `passed` of its light through.
+Color light_share(const Light& light, const Material& m, const Color& base, const SurfacePoint& sp,
+                  const ShadowSetup& s, const Vec3& to_eye, double passed) {
+    Color local = m.diffuse * s.n_dot_l * base;
+    if (m.specular > 0.0) {
+        double r_dot_v = glm::dot(reflect(-s.l, sp.shading), to_eye);
+        if (r_dot_v > 0.0) local += Color{m.specular * std::pow(r_dot_v, m.shininess)};
+    }
+    return passed * light.radiance() * local;
+}
+
+/// The shadow cache entry for light `li` at `depth`, if the context keeps one.
+std::int32_t* occluder_slot(const TraceContext& ctx, int depth, size_t li) {
+    return ctx.occluders ? ctx.occluders + static_cast<size_t>(depth) * ctx.scene.lights.size() + li
+                         : nullptr;
+}
+
 /// Direct light from every light source, with a shadow ray each.
 Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Material& m,
                    const Color& base, const Vec3& to_eye, int depth, ShadingRecord* record) {
@@ -19,50 +67,94 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
     const auto& lights = ctx.scene.lights;
     for (size_t li = 0; li < lights.size(); ++li) {
         const Light& light = lights[li];
-        Vec3 to_light;
-        double reach;  // the shadow ray's t_max, with to_light unnormalised for point lights
-        if (light.kind == LightKind::point) {
-            to_light = light.position - sp.point;
-            reach = 1.0 - kShadowEps;
-        } else {
-            to_light = -light.direction;
-            reach = kInfinity;
-        }
-        Vec3 l = glm::normalize(to_light);
-        double n_dot_l = glm::dot(sp.shading, l);
-        // No shadow ray for a surface turned away from the light (SPD's rule): it gets no
-        // direct light whatever lies between.
+        const ShadowSetup s = shadow_setup(light, sp);
         ShadowRecord* shadow_record = nullptr;
         if (record) {
             shadow_record = &record->shadows.emplace_back();
             shadow_record->light = static_cast<int>(li);
-            shadow_record->n_dot_l = n_dot_l;
+            shadow_record->n_dot_l = s.n_dot_l;
         }
-        if (n_dot_l <= 0.0) continue;
-        Vec3 origin = offset_origin(sp.point, sp.facing, l);
-        Ray shadow{origin, light.kind == LightKind::point ? light.position - origin : l};
+        if (!s.cast) continue;
         ++ctx.counts.shadow;
-        std::int32_t* occluder =
-            ctx.occluders ? ctx.occluders + static_cast<size_t>(depth) * lights.size() + li
-                          : nullptr;
         double passed =
-            shadow_transmission(ctx.scene, ctx.bvh, shadow, Range{0.0, reach}, occluder);
+            shadow_transmission(ctx.scene, ctx.bvh, s.ray, s.range, occluder_slot(ctx, depth, li));
         if (shadow_record) {
             shadow_record->cast = true;
-            shadow_record->ray = shadow;
+            shadow_record->ray = s.ray;
             shadow_record->transmission = passed;
         }
         if (passed <= 0.0) continue;
-        Color local = m.diffuse * n_dot_l * base;
-        if (m.specular > 0.0) {
-            double r_dot_v = glm::dot(reflect(-l, sp.shading), to_eye);
-            if (r_dot_v > 0.0) local += Color{m.specular * std::pow(r_dot_v, m.shininess)};
-        }
-        sum += passed * light.radiance() * local;
-        if (shadow_record) shadow_record->contribution = passed * light.radiance() * local;
+        Color share = light_share(light, m, base, sp, s, to_eye, passed);
+        sum += share;
+        if (shadow_record) shadow_record->contribution = share;
     }
     return sum;
 }
+
+/// What the shader knows of a hit before it gathers light.
+struct Shading {
+    SurfacePoint sp;
+    const Material* m = nullptr;
+    Vec3 d{0.0};  ///< the unit ray direction
+    Vec3 to_eye{0.0};
+    Color base{0.0};
+};
+
+Shading begin_shading(const Scene& scene, const Ray& ray, const Hit& hit) {
+    Shading s;
+    s.sp = surface_point(scene, ray, hit);
+    s.m = &scene.materials[static_cast<size_t>(s.sp.material)];
+    s.d = glm::normalize(ray.dir);
+    s.to_eye = -s.d;
+    s.base = surface_color(*s.m, s.sp.point, s.sp.normal);
+    return s;
+}
+
+/// The secondary rays a hit spawns and their weights: the transparent share split between
+/// reflection and refraction by Fresnel (unless the material asks for fixed weights); on total
+/// internal reflection all of it is reflected. A ray whose weight in the pixel would fall
+/// below the cutoff is not cast.
+struct Bounces {
+    double w_reflect = 0.0;
+    double w_refract = 0.0;
+    bool total_internal_reflection = false;
+    std::optional<Ray> reflected;
+    std::optional<Ray> refracted;
+};
+
+Bounces bounces(const Scene& scene, const Shading& s, double weight) {
+    const SurfacePoint& sp = s.sp;
+    const Material& m = *s.m;
+    Bounces b;
+    b.w_reflect = m.reflect;
+    std::optional<Vec3> refracted;
+    if (m.transparency > 0.0) {
+        double n1 = sp.front_face ? 1.0 : m.ior;
+        double n2 = sp.front_face ? m.ior : 1.0;
+        refracted = refract(s.d, sp.shading, n1 / n2);
+        double fresnel = 0.0;
+        if (!refracted)
+            fresnel = 1.0;
+        else if (m.fresnel)
+            fresnel = schlick_reflectance(glm::dot(s.to_eye, sp.shading), n1, n2);
+        b.w_reflect += m.transparency * fresnel;
+        b.w_refract = m.transparency * (1.0 - fresnel);
+        b.total_internal_reflection = !refracted;
+    }
+    const double cutoff = scene.image.cutoff;
+    if (b.w_reflect > 0.0 && weight * b.w_reflect >= cutoff) {
+        Vec3 dir = reflect(s.d, sp.shading);
+        b.reflected = Ray{offset_origin(sp.point, sp.facing, dir), dir};
+    }
+    if (refracted && b.w_refract > 0.0 && weight * b.w_refract >= cutoff)
+        b.refracted = Ray{offset_origin(sp.point, sp.facing, *refracted), *refracted};
+    return b;
+}
+
+/// The rest of trace() once the direct light is known: ambient, then the reflected and
+/// refracted rays.
+Color finish_shading(const TraceContext& ctx, const Shading& s, const Color& direct, int depth,
+                     double weight, ShadingRecord* record);
 
 }  // namespace
 
@@ -79,25 +171,77 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
         if (record) record->result = scene.image.background;
         return scene.image.background;
     }
-
-    SurfacePoint sp = surface_point(scene, ray, *hit);
-    const Material& m = scene.materials[static_cast<size_t>(sp.material)];
-    Vec3 d = glm::normalize(ray.dir);
-    Vec3 to_eye = -d;
-    Color base = surface_color(m, sp.point, sp.normal);
+    const Shading s = begin_shading(scene, ray, *hit);
     if (record) {
         record->hit = true;
-        record->prim = sp.prim;
+        record->prim = s.sp.prim;
         record->t = hit->t;
-        record->point = sp.point;
-        record->normal = sp.shading;
-        record->front_face = sp.front_face;
-        record->material = sp.material;
-        record->ambient = scene.ambient * m.ambient * base;
+        record->point = s.sp.point;
+        record->normal = s.sp.shading;
+        record->front_face = s.sp.front_face;
+        record->material = s.sp.material;
+        record->ambient = scene.ambient * s.m->ambient * s.base;
     }
+    Color direct = direct_light(ctx, s.sp, *s.m, s.base, s.to_eye, depth, record);
+    return finish_shading(ctx, s, direct, depth, weight, record);
+}
 
-    Color result =
-        scene.ambient * m.ambient * base + direct_light(ctx, sp, m, base, to_eye, depth, record);
+void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
+                const double* weights, Color* out) {
+    const Scene& scene = ctx.scene;
+    if (!ctx.bvh || count < 2) {
+        for (int r = 0; r < count; ++r) out[r] = trace(ctx, rays[r], depth, weights[r]);
+        return;
+    }
+    std::optional<Hit> hits[kRayPacket];
+    closest_hits(scene, *ctx.bvh, rays, count, hits);
+    Shading shading[kRayPacket];
+    Color direct[kRayPacket] = {Color{0.0}, Color{0.0}, Color{0.0}, Color{0.0}};
+    static_assert(kRayPacket == 4);
+    for (int r = 0; r < count; ++r)
+        if (hits[r]) shading[r] = begin_shading(scene, rays[r], *hits[r]);
+    // Light by light, the shadow rays of the packet's hits walk together.
+    for (size_t li = 0; li < scene.lights.size(); ++li) {
+        const Light& light = scene.lights[li];
+        ShadowSetup setup[kRayPacket];
+        Ray shadow[kRayPacket];
+        Range range[kRayPacket];
+        std::int32_t* occluder[kRayPacket];
+        int lane_of[kRayPacket], n = 0;
+        for (int r = 0; r < count; ++r) {
+            if (!hits[r]) continue;
+            setup[r] = shadow_setup(light, shading[r].sp);
+            if (!setup[r].cast) continue;
+            ++ctx.counts.shadow;
+            shadow[n] = setup[r].ray;
+            range[n] = setup[r].range;
+            occluder[n] = occluder_slot(ctx, depth, li);
+            lane_of[n++] = r;
+        }
+        if (n == 0) continue;
+        double passed[kRayPacket];
+        shadow_transmissions(scene, *ctx.bvh, shadow, range, n, occluder, passed);
+        for (int k = 0; k < n; ++k) {
+            const int r = lane_of[k];
+            if (passed[k] <= 0.0) continue;
+            direct[r] += light_share(light, *shading[r].m, shading[r].base, shading[r].sp, setup[r],
+                                     shading[r].to_eye, passed[k]);
+        }
+    }
+    // Reflected and refracted rays go on one by one: they spread, and a packet of them walks
+    // more of the tree than its rays do alone.
+    for (int r = 0; r < count; ++r)
+        out[r] = hits[r] ? finish_shading(ctx, shading[r], direct[r], depth, weights[r], nullptr)
+                         : scene.image.background;
+}
+
+namespace {
+
+Color finish_shading(const TraceContext& ctx, const Shading& s, const Color& direct, int depth,
+                     double weight, ShadingRecord* record) {
+    const Scene& scene = ctx.scene;
+    const Material& m = *s.m;
+    Color result = scene.ambient * m.ambient * s.base + direct;
     // A child's record, when recording: the secondary ray's kind and the weight it gets here.
     auto child = [&](ShadingRecord::Kind kind, double w) -> ShadingRecord* {
         if (!record) return nullptr;
@@ -113,40 +257,23 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
         return result;
     }
 
-    // Split the transparent share between reflection and refraction by Fresnel (unless the
-    // material asks for fixed weights); on total internal reflection all of it is reflected.
-    double w_reflect = m.reflect;
-    double w_refract = 0.0;
-    std::optional<Vec3> refracted;
-    if (m.transparency > 0.0) {
-        double n1 = sp.front_face ? 1.0 : m.ior;
-        double n2 = sp.front_face ? m.ior : 1.0;
-        refracted = refract(d, sp.shading, n1 / n2);
-        double fresnel = 0.0;
-        if (!refracted)
-            fresnel = 1.0;
-        else if (m.fresnel)
-            fresnel = schlick_reflectance(glm::dot(to_eye, sp.shading), n1, n2);
-        w_reflect += m.transparency * fresnel;
-        w_refract = m.transparency * (1.0 - fresnel);
-        if (record) record->total_internal_reflection = !refracted;
-    }
-    double cutoff = scene.image.cutoff;
-    if (w_reflect > 0.0 && weight * w_reflect >= cutoff) {
-        Vec3 dir = reflect(d, sp.shading);
-        Ray r{offset_origin(sp.point, sp.facing, dir), dir};
+    const Bounces b = bounces(scene, s, weight);
+    if (record && m.transparency > 0.0)
+        record->total_internal_reflection = b.total_internal_reflection;
+    if (b.reflected) {
         ++ctx.counts.reflection;
-        result += w_reflect * trace(ctx, r, depth + 1, weight * w_reflect,
-                                    child(ShadingRecord::Kind::reflection, w_reflect));
+        result += b.w_reflect * trace(ctx, *b.reflected, depth + 1, weight * b.w_reflect,
+                                      child(ShadingRecord::Kind::reflection, b.w_reflect));
     }
-    if (refracted && w_refract > 0.0 && weight * w_refract >= cutoff) {
-        Ray r{offset_origin(sp.point, sp.facing, *refracted), *refracted};
+    if (b.refracted) {
         ++ctx.counts.refraction;
-        result += w_refract * trace(ctx, r, depth + 1, weight * w_refract,
-                                    child(ShadingRecord::Kind::refraction, w_refract));
+        result += b.w_refract * trace(ctx, *b.refracted, depth + 1, weight * b.w_refract,
+                                      child(ShadingRecord::Kind::refraction, b.w_refract));
     }
     if (record) record->result = result;
     return result;
 }
+
+}  // namespace
 
 }  // namespace strahl

@@ -33,4 +33,10 @@ struct TraceContext {
 Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
             ShadingRecord* record = nullptr);
 
+/// trace(ctx, rays[r], depth, weights[r]) for `count` (at most kRayPacket, render/intersect.h)
+/// rays, into out[r], with the same colours: for neighbouring camera rays, whose nearest hits,
+/// and then whose shadow rays toward each light, walk the BVH as packets.
+void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
+                const double* weights, Color* out);
+
 }  // namespace strahl
