@@ -82,34 +82,39 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             if (failed.load(std::memory_order_relaxed)) break;
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
             const Tile& tile = tiles[t];
-            // The tile's camera rays, pixel by pixel and sample by sample, in packets of
-            // neighbours; each pixel adds its samples up in their order.
+            // The tile's camera rays in packets of neighbours: 2x2 blocks of pixels, each
+            // pixel's samples in turn. Each pixel adds its samples up in their order.
             Ray rays[kRayPacket];
             Color colors[kRayPacket];
-            int pixel_of[kRayPacket];
+            size_t pixel_of[kRayPacket];
             int n = 0;
             const int tile_width = tile.x1 - tile.x0;
-            std::vector<Color> sums(static_cast<size_t>(tile_width));
+            std::vector<Color> sums(static_cast<size_t>(tile_width * (tile.y1 - tile.y0)),
+                                    Color{0.0});
             const double weights[kRayPacket] = {1.0, 1.0, 1.0, 1.0};
             auto flush = [&] {
                 trace_rays(ctx, rays, n, 1, weights, colors);
-                for (int k = 0; k < n; ++k) sums[static_cast<size_t>(pixel_of[k])] += colors[k];
+                for (int k = 0; k < n; ++k) sums[pixel_of[k]] += colors[k];
                 n = 0;
             };
-            for (int y = tile.y0; y < tile.y1; ++y) {
-                std::fill(sums.begin(), sums.end(), Color{0.0});
+            for (int by = tile.y0; by < tile.y1; by += 2)
+                for (int bx = tile.x0; bx < tile.x1; bx += 2)
+                    for (int y = by; y < std::min(by + 2, tile.y1); ++y)
+                        for (int x = bx; x < std::min(bx + 2, tile.x1); ++x)
+                            for (const Vec2& s : samples) {
+                                rays[n] = camera_ray(rig, x + s.x, y + s.y);
+                                pixel_of[n++] =
+                                    static_cast<size_t>((y - tile.y0) * tile_width + (x - tile.x0));
+                                ++ctx.counts.camera;
+                                if (n == kRayPacket) flush();
+                            }
+            if (n > 0) flush();
+            for (int y = tile.y0; y < tile.y1; ++y)
                 for (int x = tile.x0; x < tile.x1; ++x)
-                    for (const Vec2& s : samples) {
-                        rays[n] = camera_ray(rig, x + s.x, y + s.y);
-                        pixel_of[n++] = x - tile.x0;
-                        ++ctx.counts.camera;
-                        if (n == kRayPacket) flush();
-                    }
-                if (n > 0) flush();
-                for (int x = tile.x0; x < tile.x1; ++x)
-                    result.image.set(x - region.x0, y - region.y0,
-                                     sums[static_cast<size_t>(x - tile.x0)] * inv_samples);
-            }
+                    result.image.set(
+                        x - region.x0, y - region.y0,
+                        sums[static_cast<size_t>((y - tile.y0) * tile_width + (x - tile.x0))] *
+                            inv_samples);
             pixels_done += static_cast<long long>(tile.x1 - tile.x0) * (tile.y1 - tile.y0);
         }
         counts[id] = local;
