@@ -723,7 +723,7 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
     // Renders trace neighbouring camera rays, and then their shadow rays toward each light, as
     // packets (closest_hits, shadow_transmissions): every ray must get what it gets alone,
     // with transparent surfaces, stale shadow caches, and at every SIMD level.
-    const SimdLevel level = GENERATE(SimdLevel::avx2, SimdLevel::portable);
+    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
     simd_level_limit = level;
     INFO("widest walk allowed: " << static_cast<int>(level) << " of "
                                  << static_cast<int>(best_simd_level()));
@@ -756,7 +756,8 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
     const double radius = glm::length(box.extent());
     std::mt19937_64 rng(spd ? 7 : 8);
     int differ = 0, hits = 0, shadowed = 0, partly_lit = 0;
-    std::int32_t cache[kRayPacket] = {-1, -1, -1, -1};
+    std::int32_t cache[kRayPacket];
+    std::fill(cache, cache + kRayPacket, -1);
     std::string first_failure;
     for (int bundle = 0; bundle < 2000; ++bundle) {
         const int n = 1 + bundle % kRayPacket;

@@ -140,6 +140,8 @@ inline SimdLevel simd_level_limit = SimdLevel::avx512;
 
 using PacketLanes4 = double __attribute__((vector_size(32)));
 using PacketLanes8 = double __attribute__((vector_size(64)));
+using PacketMask4 = long long __attribute__((vector_size(32)));
+using PacketMask8 = long long __attribute__((vector_size(64)));
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define STRAHL_PACKET_SIMD 1
@@ -428,9 +430,6 @@ template <class V, class M, int kGroups, bool kForward, class Visit>
     }
 }
 
-using PacketMask4 = long long __attribute__((vector_size(32)));
-using PacketMask8 = long long __attribute__((vector_size(64)));
-
 template <bool kForward, class Visit>
 __attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const RayBoxTest* tests,
                                                       unsigned live, double lo, Visit&& visit) {
@@ -447,25 +446,28 @@ __attribute__((target("avx512f"))) void walk_packet_avx512(const BvhTree& bvh,
 }
 #endif
 
-/// Up to four rays starting at t = 0 (neighbouring camera rays, or their shadow rays toward
-/// one light) walking the pairs together, one ray per lane of PacketLanes4: each child box
-/// against each ray with RayPairTest::hits<true>'s arithmetic and the ray's own far end
-/// t_hi[r]. The visitor may shrink t_hi (nearest hits), re-read at every step, and returns the
-/// rays it is done with (a shadow ray found blocked), which walk no further. kOrdered takes
-/// first the child nearer to the first ray that meets both.
-template <bool kOrdered, bool kAvx2, class Visit>
+/// Up to kRayPacket rays starting at t = 0 (neighbouring camera rays, or their shadow rays
+/// toward one light) walking the pairs together, one ray per lane of `kGroups` registers of
+/// type V: each child box against each ray with RayPairTest::hits<true>'s arithmetic and the
+/// ray's own far end t_hi[r]. The visitor may shrink t_hi (nearest hits), re-read at every
+/// step, and returns the rays it is done with (a shadow ray found blocked), which walk no
+/// further. kOrdered takes first the child nearer to the first ray that meets both. kSimd:
+/// built for the instruction set of V (lane_bits), else portable.
+template <class V, class M, int kGroups, bool kSimd, bool kOrdered, class Visit>
 [[gnu::always_inline]] inline void walk_rays(const BvhTree& bvh, const RayBoxTest* tests,
                                              const double* t_hi, unsigned live, Visit&& visit) {
-    using V = PacketLanes4;
-    using M = long long __attribute__((vector_size(32)));
-    V origin[3], inv_dir[3];
-    M negative[3];
-    for (int a = 0; a < 3; ++a)
-        for (int l = 0; l < 4; ++l) {
-            origin[a][l] = tests[l].origin[a];
-            inv_dir[a][l] = tests[l].inv_dir[a];
-            negative[a][l] = tests[l].negative[a] ? -1 : 0;
-        }
+    constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
+    static_assert(kLanes * kGroups == kRayPacket);
+    V origin[kGroups][3], inv_dir[kGroups][3];
+    M negative[kGroups][3];
+    for (int g = 0; g < kGroups; ++g)
+        for (int a = 0; a < 3; ++a)
+            for (int l = 0; l < kLanes; ++l) {
+                const RayBoxTest& t = tests[g * kLanes + l];
+                origin[g][a][l] = t.origin[a];
+                inv_dir[g][a][l] = t.inv_dir[a];
+                negative[g][a][l] = t.negative[a] ? -1 : 0;
+            }
     const V zero = V{} + 0.0;
     const V far_widen = zero + RayBoxTest::kFarWiden;
     struct Entry {
@@ -486,33 +488,35 @@ template <bool kOrdered, bool kAvx2, class Visit>
             continue;
         }
         const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
-        V hi;
-        __builtin_memcpy(&hi, t_hi, sizeof hi);
-        unsigned m[2];
-        V enter[2];
-        for (int c = 0; c < 2; ++c) {
-            V t_lo = zero, t_far = hi;
-            for (int a = 0; a < 3; ++a) {
-                V t_box_lo = (zero + p.lo[a][c] - origin[a]) * inv_dir[a];
-                V t_box_hi = (zero + p.hi[a][c] - origin[a]) * inv_dir[a];
-                V t0 = negative[a] ? t_box_hi : t_box_lo;
-                V t1 = (negative[a] ? t_box_lo : t_box_hi) * far_widen;
-                t_lo = t0 > t_lo ? t0 : t_lo;
-                t_far = t1 < t_far ? t1 : t_far;
-            }
+        unsigned m[2] = {0, 0};
+        double enter[2][kRayPacket];
+        for (int c = 0; c < 2; ++c)
+            for (int g = 0; g < kGroups; ++g) {
+                V t_lo = zero, t_far;
+                __builtin_memcpy(&t_far, t_hi + g * kLanes, sizeof t_far);
+                for (int a = 0; a < 3; ++a) {
+                    V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
+                    V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
+                    V t0 = negative[g][a] ? t_box_hi : t_box_lo;
+                    V t1 = (negative[g][a] ? t_box_lo : t_box_hi) * far_widen;
+                    t_lo = t0 > t_lo ? t0 : t_lo;
+                    t_far = t1 < t_far ? t1 : t_far;
+                }
+                unsigned bits = 0;
 #ifdef STRAHL_PACKET_SIMD
-            if constexpr (kAvx2) {
-                m[c] = lane_bits<_CMP_LE_OQ>(t_lo, t_far) & mask;
-            } else
+                if constexpr (kSimd) {
+                    bits = lane_bits<_CMP_LE_OQ>(t_lo, t_far);
+                } else
 #endif
-            {
-                M in = t_lo <= t_far;
-                m[c] =
-                    static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8)) &
-                    mask;
+                {
+                    M in = t_lo <= t_far;
+                    for (int l = 0; l < kLanes; ++l) bits |= static_cast<unsigned>(in[l] & 1) << l;
+                }
+                m[c] |= bits << (g * kLanes);
+                __builtin_memcpy(enter[c] + g * kLanes, &t_lo, sizeof t_lo);
             }
-            enter[c] = t_lo;
-        }
+        m[0] &= mask;
+        m[1] &= mask;
         int near = 0;
         if (kOrdered && (m[0] & m[1])) {
             int l = std::countr_zero(m[0] & m[1]);
@@ -530,20 +534,30 @@ template <bool kOrdered, class Visit>
 __attribute__((target("avx2"))) void walk_rays_avx2(const BvhTree& bvh, const RayBoxTest* tests,
                                                     const double* t_hi, unsigned live,
                                                     Visit&& visit) {
-    walk_rays<kOrdered, true>(bvh, tests, t_hi, live, visit);
+    walk_rays<PacketLanes4, PacketMask4, kRayPacket / 4, true, kOrdered>(bvh, tests, t_hi, live,
+                                                                         visit);
+}
+template <bool kOrdered, class Visit>
+__attribute__((target("avx512f"))) void walk_rays_avx512(const BvhTree& bvh,
+                                                         const RayBoxTest* tests,
+                                                         const double* t_hi, unsigned live,
+                                                         Visit&& visit) {
+    walk_rays<PacketLanes8, PacketMask8, kRayPacket / 8, true, kOrdered>(bvh, tests, t_hi, live,
+                                                                         visit);
 }
 #endif
 
-/// Up to four rays (bits of `live`; tests[r] = RayBoxTest(ray r), four entries) from t = 0 to
-/// t_hi[r] walking the tree together: `visit(first, count, mask)` gets each leaf with the rays
-/// that meet its box within their current ranges (for every ray every leaf its own walk,
-/// traverse, would reach) and returns the rays that are done.
+/// Up to kRayPacket rays (bits of `live`; tests[r] = RayBoxTest(ray r), kRayPacket entries)
+/// from t = 0 to t_hi[r] (kRayPacket entries) walking the tree together: `visit(first, count,
+/// mask)` gets each leaf with the rays that meet its box within their current ranges (for
+/// every ray every leaf its own walk, traverse, would reach) and returns the rays that are
+/// done.
 template <bool kOrdered, class Visit>
 void traverse_rays(const BvhTree& bvh, const RayBoxTest* tests, const double* t_hi, unsigned live,
                    Visit&& visit) {
     if (bvh.nodes.empty() || live == 0) return;
     unsigned in_root = 0;
-    for (int r = 0; r < 4; ++r) {
+    for (int r = 0; r < kRayPacket; ++r) {
         double t;
         if ((live >> r & 1u) && tests[r].hits(bvh.nodes[0].box, 0.0, t_hi[r], t))
             in_root |= 1u << r;
@@ -554,10 +568,13 @@ void traverse_rays(const BvhTree& bvh, const RayBoxTest* tests, const double* t_
         return;
     }
 #ifdef STRAHL_PACKET_SIMD
-    if (std::min(simd_level_limit, best_simd_level()) >= SimdLevel::avx2)
-        return walk_rays_avx2<kOrdered>(bvh, tests, t_hi, in_root, visit);
+    const SimdLevel level = std::min(simd_level_limit, best_simd_level());
+    if (level == SimdLevel::avx512)
+        return walk_rays_avx512<kOrdered>(bvh, tests, t_hi, in_root, visit);
+    if (level == SimdLevel::avx2) return walk_rays_avx2<kOrdered>(bvh, tests, t_hi, in_root, visit);
 #endif
-    walk_rays<kOrdered, false>(bvh, tests, t_hi, in_root, visit);
+    walk_rays<PacketLanes4, PacketMask4, kRayPacket / 4, false, kOrdered>(bvh, tests, t_hi, in_root,
+                                                                          visit);
 }
 
 /// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's

@@ -57,6 +57,9 @@ struct BvhTree {
 inline constexpr int kMaxLeafSize = 4;
 /// Most lines a packet walk (traverse_packet in accel/bvh_traversal.h) takes at once.
 inline constexpr int kMaxPacket = 16;
+/// Most rays a ray packet walk (traverse_rays) takes at once: neighbouring camera rays, or
+/// their shadow rays toward one light.
+inline constexpr int kRayPacket = 16;
 
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.

@@ -27,9 +27,6 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
                            std::int32_t* occluder = nullptr);
 
-/// Most rays closest_hits and shadow_transmissions take at once.
-inline constexpr int kRayPacket = 4;
-
 /// closest_hit(scene, &bvh, rays[r], Range::forward()) for `count` (at most kRayPacket) rays
 /// at once, into out[r]: neighbouring camera rays walk the BVH together
 /// (accel/bvh_traversal.h, traverse_rays). The same nearest hits; of two primitives hit at

@@ -82,7 +82,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             if (failed.load(std::memory_order_relaxed)) break;
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) break;
             const Tile& tile = tiles[t];
-            // The tile's camera rays in packets of neighbours: 2x2 blocks of pixels, each
+            // The tile's camera rays in packets of neighbours: blocks of 4x4 pixels, each
             // pixel's samples in turn. Each pixel adds its samples up in their order.
             Ray rays[kRayPacket];
             Color colors[kRayPacket];
@@ -91,16 +91,17 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
             const int tile_width = tile.x1 - tile.x0;
             std::vector<Color> sums(static_cast<size_t>(tile_width * (tile.y1 - tile.y0)),
                                     Color{0.0});
-            const double weights[kRayPacket] = {1.0, 1.0, 1.0, 1.0};
+            double weights[kRayPacket];
+            std::fill(weights, weights + kRayPacket, 1.0);
             auto flush = [&] {
                 trace_rays(ctx, rays, n, 1, weights, colors);
                 for (int k = 0; k < n; ++k) sums[pixel_of[k]] += colors[k];
                 n = 0;
             };
-            for (int by = tile.y0; by < tile.y1; by += 2)
-                for (int bx = tile.x0; bx < tile.x1; bx += 2)
-                    for (int y = by; y < std::min(by + 2, tile.y1); ++y)
-                        for (int x = bx; x < std::min(bx + 2, tile.x1); ++x)
+            for (int by = tile.y0; by < tile.y1; by += 4)
+                for (int bx = tile.x0; bx < tile.x1; bx += 4)
+                    for (int y = by; y < std::min(by + 4, tile.y1); ++y)
+                        for (int x = bx; x < std::min(bx + 4, tile.x1); ++x)
                             for (const Vec2& s : samples) {
                                 rays[n] = camera_ray(rig, x + s.x, y + s.y);
                                 pixel_of[n++] =

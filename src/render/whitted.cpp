@@ -1,6 +1,7 @@
 // The Whitted shader.
 #include "render/whitted.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/numeric.h"
@@ -196,8 +197,8 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
     std::optional<Hit> hits[kRayPacket];
     closest_hits(scene, *ctx.bvh, rays, count, hits);
     Shading shading[kRayPacket];
-    Color direct[kRayPacket] = {Color{0.0}, Color{0.0}, Color{0.0}, Color{0.0}};
-    static_assert(kRayPacket == 4);
+    Color direct[kRayPacket];
+    std::fill(direct, direct + kRayPacket, Color{0.0});
     for (int r = 0; r < count; ++r)
         if (hits[r]) shading[r] = begin_shading(scene, rays[r], *hits[r]);
     // Light by light, the shadow rays of the packet's hits walk together.
