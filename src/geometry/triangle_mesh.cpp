@@ -282,11 +282,9 @@ void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lin
     // A lattice's lines are parallel: their triangle tests share the shear and run in SIMD
     // lanes, on the widest walk the processor has.
     ParallelPacket packet;
-    SimdLevel lanes = SimdLevel::portable;
-#ifdef STRAHL_PACKET_SIMD
-    if (parallel_packet(lines, sheared, mask, packet))
-        lanes = std::min(simd_level_limit, best_simd_level());
-#endif
+    [[maybe_unused]] const SimdLevel lanes = parallel_packet(lines, sheared, mask, packet)
+                                                 ? std::min(simd_level_limit, best_simd_level())
+                                                 : SimdLevel::portable;
     traverse_packet(g.bvh, tests, mask, [&](std::int32_t first, int count, unsigned lines_in) {
 #ifdef STRAHL_PACKET_SIMD
         if (lanes == SimdLevel::avx512)
