@@ -85,6 +85,7 @@ void packet_tests(const Ray* rays, int count, RayBoxTest* tests) {
 
 void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count,
                   std::optional<Hit>* out) {
+    if (count <= 0) return;
     RayBoxTest tests[kRayPacket];
     packet_tests(rays, count, tests);
     double t_hi[kRayPacket];
@@ -115,6 +116,7 @@ void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count
 
 void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, const Range* ranges,
                           int count, std::int32_t* const* occluders, double* passed) {
+    if (count <= 0) return;
     // First each ray's cached blocker, as shadow_transmission does.
     unsigned open = 0;
     for (int r = 0; r < count; ++r) {
