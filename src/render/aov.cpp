@@ -47,14 +47,8 @@ std::optional<Aov> aov_from_name(std::string_view name) {
 
 RenderResult render_aov(const Scene& scene, const RenderOptions& options, Aov aov) {
     const ImageSettings& settings = scene.image;
-    Region region = options.region;
-    if (region.pixels() <= 0) region = {0, 0, settings.width, settings.height};
-    RenderResult result;
-    result.image = Image(region.width(), region.height());
-    result.image.x_origin = region.x0;
-    result.image.y_origin = region.y0;
-    result.image.full_width = settings.width;
-    result.image.full_height = settings.height;
+    Region region;
+    RenderResult result = blank_result(scene, options, region);
     const Bvh bvh = build_bvh(scene.primitives);
     result.build_seconds = bvh.build_seconds;
     const CameraRig rig = make_camera_rig(scene.camera, settings.width, settings.height);

@@ -39,17 +39,23 @@ int resolve_threads(int requested) {
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-RenderResult render(const Scene& scene, const RenderOptions& options) {
+RenderResult blank_result(const Scene& scene, const RenderOptions& options, Region& region) {
     const ImageSettings& settings = scene.image;
-    Region region = options.region;
+    region = options.region;
     if (region.pixels() <= 0) region = {0, 0, settings.width, settings.height};
-
     RenderResult result;
     result.image = Image(region.width(), region.height());
     result.image.x_origin = region.x0;
     result.image.y_origin = region.y0;
     result.image.full_width = settings.width;
     result.image.full_height = settings.height;
+    return result;
+}
+
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+    const ImageSettings& settings = scene.image;
+    Region region;
+    RenderResult result = blank_result(scene, options, region);
 
     const Bvh bvh = build_bvh(scene.primitives);
     result.build_seconds = bvh.build_seconds;

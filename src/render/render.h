@@ -48,6 +48,11 @@ struct RenderResult {
 /// samples per pixel. The calling thread only waits and reports progress.
 RenderResult render(const Scene& scene, const RenderOptions& options);
 
+/// Where every render starts (render, render_aov): `region` set to the pixels to render
+/// (options.region, or the whole image when that is empty), and a result holding a black
+/// image of that size placed in the full frame.
+RenderResult blank_result(const Scene& scene, const RenderOptions& options, Region& region);
+
 /// The number of threads `requested` resolves to (0 = hardware threads, at least 1).
 int resolve_threads(int requested);
 
