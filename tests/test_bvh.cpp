@@ -20,6 +20,7 @@
 #include "random_geometry.h"
 #include "render/intersect.h"
 #include "scene/load.h"
+#include "simd_limit.h"
 
 using namespace strahl;
 namespace fs = std::filesystem;
@@ -485,12 +486,8 @@ void check_random_scene(int count) {
     // The single-ray walk runs over the quads in AVX2 where the processor has it, and in
     // portable code: both must give the loop's answers.
     const SimdLevel level = GENERATE(SimdLevel::avx2, SimdLevel::portable);
-    simd_level_limit = level;
-    INFO("widest walk allowed: " << static_cast<int>(level) << " of "
-                                 << static_cast<int>(best_simd_level()));
-    struct Restore {
-        ~Restore() { simd_level_limit = SimdLevel::avx512; }
-    } restore;
+    const strahl::testing::SimdLimit limit(level);
+    INFO(strahl::testing::describe(level));
     Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));
     Bvh bvh = build_bvh(scene.primitives);
     // The plane and the infinite cylinder are outside the tree, and only they.
@@ -681,10 +678,9 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     // Volume mode walks neighbouring lattice lines together (traverse_packet); every line must
     // get exactly what it gets alone, meshes and unbounded primitives included, with the
     // AVX-512 and AVX2 walks (where the processor has them) and the portable one.
-    const SimdLevel walk = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
-    simd_level_limit = walk;
-    INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
-                                 << static_cast<int>(best_simd_level()));
+    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    const strahl::testing::SimdLimit limit(level);
+    INFO(strahl::testing::describe(level));
     Scene scene = random_scene(300, 4242);
     Bvh bvh = build_bvh(scene.primitives);
     std::mt19937_64 rng(99);
@@ -714,7 +710,6 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
             crossed += alone.size() > 2 ? 1 : 0;  // more than the plane's two
         }
     }
-    simd_level_limit = SimdLevel::avx512;
     CHECK(differ == 0);
     CHECK(crossed > 1000);
 }
@@ -724,12 +719,8 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
     // packets (closest_hits, shadow_transmissions): every ray must get what it gets alone,
     // with transparent surfaces, stale shadow caches, and at every SIMD level.
     const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
-    simd_level_limit = level;
-    INFO("widest walk allowed: " << static_cast<int>(level) << " of "
-                                 << static_cast<int>(best_simd_level()));
-    struct Restore {
-        ~Restore() { simd_level_limit = SimdLevel::avx512; }
-    } restore;
+    const strahl::testing::SimdLimit limit(level);
+    INFO(strahl::testing::describe(level));
     const bool spd = GENERATE(true, false);
     Scene scene = spd ? load_scene(spd_scene("balls-s3.nff").string()) : random_scene(300, 4343);
     if (spd) {

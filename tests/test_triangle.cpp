@@ -16,6 +16,7 @@
 
 #include "accel/bvh_traversal.h"
 #include "geometry/shape.h"
+#include "simd_limit.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -664,10 +665,9 @@ TEST_CASE("triangle mesh: parallel lines in a packet get each line's own crossin
     // Volume mode's lattice lines are parallel: the packet query tests them against each
     // triangle in SIMD lanes (AVX-512, AVX2) and must give, bit for bit, what each line gets
     // alone, here for lines aimed exactly at vertices and edge points, and for lattice rows.
-    const SimdLevel walk = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
-    simd_level_limit = walk;
-    INFO("widest walk allowed: " << static_cast<int>(walk) << " of "
-                                 << static_cast<int>(best_simd_level()));
+    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    const strahl::testing::SimdLimit limit(level);
+    INFO(strahl::testing::describe(level));
     Mesh m = icosphere(3);
     const TriangleMesh shape = m.shape();
     std::vector<Vec3> targets = m.vertices;
@@ -706,7 +706,6 @@ TEST_CASE("triangle mesh: parallel lines in a packet get each line's own crossin
             crossed += alone.empty() ? 0 : 1;
         }
     }
-    simd_level_limit = SimdLevel::avx512;
     CHECK(differ == 0);
     CHECK(crossed > packets * kMaxPacket / 4);
 }
