@@ -174,11 +174,13 @@ std::int32_t collapse(BvhTree& bvh, std::int32_t n) {
         // Open the interior child with the largest surface (the likeliest to be entered).
         int open = -1;
         double open_area = -1.0;
-        for (int c = 0; c < used; ++c)
-            if (node(slot[c]).count == 0 && surface_area(node(slot[c]).box) > open_area) {
+        for (int c = 0; c < used; ++c) {
+            const double area = surface_area(node(slot[c]).box);
+            if (node(slot[c]).count == 0 && area > open_area) {
                 open = c;
-                open_area = surface_area(node(slot[c]).box);
+                open_area = area;
             }
+        }
         if (open < 0) break;
         std::int32_t opened = slot[open];
         slot[open] = opened + 1;

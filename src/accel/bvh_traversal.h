@@ -329,52 +329,23 @@ void traverse(const BvhTree& bvh, const Ray& ray, const Range& range, Visit&& vi
         walk_below_root<false, kOrdered>(bvh, test, t_root, range, visit);
 }
 
-/// traverse_packet's walk below the root. Every line's slab test runs at every node, whether
-/// or not the line is still in the node's mask: independent tests overlap in the CPU, and the
-/// mask is applied afterwards (a line outside it is never let back in).
-template <bool kForward, class Visit>
-void walk_packet(const BvhTree& bvh, const RayPairTest* pair_tests, unsigned live, double lo,
-                 Visit&& visit) {
-    struct Entry {
-        std::int32_t index;
-        std::uint16_t count;
-        std::uint16_t mask;
-    };
-    Entry stack[256];
-    int top = 0;
-    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
-    while (top > 0) {
-        Entry e = stack[--top];
-        if (e.count > 0) {
-            visit(e.index, e.count, e.mask);
-            continue;
-        }
-        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
-        unsigned m[2] = {0, 0};
-        for (int r = 0; r < kMaxPacket; ++r) {
-            double t[2];
-            int hit = pair_tests[r].hits<kForward>(p, lo, kInfinity, t);
-            m[0] |= static_cast<unsigned>(hit & 1) << r;
-            m[1] |= static_cast<unsigned>(hit >> 1) << r;
-        }
-        for (int c = 1; c >= 0; --c) {
-            unsigned keep = m[c] & e.mask;
-            if (keep) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(keep)};
-        }
-    }
-}
-
-#ifdef STRAHL_PACKET_SIMD
-
-/// walk_packet with the lines in the lanes of `kGroups` registers of type V: the same
-/// arithmetic as RayPairTest::hits, lane by lane (so the same masks, bit for bit), for a
-/// fraction of the instructions. Inlined into the two wrappers below, each built for its
-/// instruction set only (the per-node test would not inline across target options).
-template <class V, class M, int kGroups, bool kForward, class Visit>
-[[gnu::always_inline]] inline void walk_packet_lanes(const BvhTree& bvh, const RayBoxTest* tests,
-                                                     unsigned live, double lo, Visit&& visit) {
+/// The packet walk below the root: kWidth rays or lines (tests[r], bits of `live`) walking the
+/// pairs together, one per lane of registers of type V (kWidth / lanes of them). Each child
+/// box is tested against every one of them with RayPairTest::hits's arithmetic, lane by lane
+/// (so the same answers, bit for bit), from `lo` to its own far end t_hi[r]. Every lane's test
+/// runs at every node, whether or not it is still in the node's mask: independent tests
+/// overlap in the CPU, and the mask is applied afterwards (a lane outside it is never let back
+/// in). The visitor may shrink t_hi (nearest hits), re-read at every step, and returns the
+/// lanes it is done with (a shadow ray found blocked), which walk no further. kOrdered takes
+/// first the child nearer to the first lane that meets both. kSimd: built for V's instruction
+/// set (lane_bits; the per-node test would not inline across target options), else portable.
+template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered, class Visit>
+[[gnu::always_inline]] inline void walk_lanes(const BvhTree& bvh, const RayBoxTest* tests,
+                                              double lo, const double* t_hi, unsigned live,
+                                              Visit&& visit) {
     constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
-    static_assert(kLanes * kGroups == kMaxPacket);
+    constexpr int kGroups = kWidth / kLanes;
+    static_assert(kLanes * kGroups == kWidth && kWidth <= 16);
     V origin[kGroups][3], inv_dir[kGroups][3];
     M negative[kGroups][3];
     for (int g = 0; g < kGroups; ++g)
@@ -398,15 +369,20 @@ template <class V, class M, int kGroups, bool kForward, class Visit>
     stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
     while (top > 0) {
         Entry e = stack[--top];
+        const unsigned mask = e.mask & live;
+        if (mask == 0) continue;
         if (e.count > 0) {
-            visit(e.index, e.count, e.mask);
+            live &= ~visit(e.index, e.count, mask);
+            if (live == 0) return;
             continue;
         }
         const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
         unsigned m[2] = {0, 0};
+        double enter[2][kWidth];
         for (int c = 0; c < 2; ++c)
             for (int g = 0; g < kGroups; ++g) {
-                V t_lo = zero + lo, t_hi = zero + kInfinity;
+                V t_lo = zero + lo, t_far;
+                __builtin_memcpy(&t_far, t_hi + g * kLanes, sizeof t_far);
                 for (int a = 0; a < 3; ++a) {
                     V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
                     V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
@@ -418,87 +394,7 @@ template <class V, class M, int kGroups, bool kForward, class Visit>
                         t0 *= t0 > zero ? near_widen : far_widen;
                         t1 *= t1 > zero ? far_widen : near_widen;
                     }
-                    t_lo = t0 > t_lo ? t0 : t_lo;
-                    t_hi = t1 < t_hi ? t1 : t_hi;
-                }
-                m[c] |= lane_bits<_CMP_LE_OQ>(t_lo, t_hi) << (g * kLanes);
-            }
-        for (int c = 1; c >= 0; --c) {
-            unsigned keep = m[c] & e.mask;
-            if (keep) stack[top++] = {p.index[c], p.count[c], static_cast<std::uint16_t>(keep)};
-        }
-    }
-}
-
-template <bool kForward, class Visit>
-__attribute__((target("avx2"))) void walk_packet_avx2(const BvhTree& bvh, const RayBoxTest* tests,
-                                                      unsigned live, double lo, Visit&& visit) {
-    walk_packet_lanes<PacketLanes4, PacketMask4, kMaxPacket / 4, kForward>(bvh, tests, live, lo,
-                                                                           visit);
-}
-
-template <bool kForward, class Visit>
-__attribute__((target("avx512f"))) void walk_packet_avx512(const BvhTree& bvh,
-                                                           const RayBoxTest* tests, unsigned live,
-                                                           double lo, Visit&& visit) {
-    walk_packet_lanes<PacketLanes8, PacketMask8, kMaxPacket / 8, kForward>(bvh, tests, live, lo,
-                                                                           visit);
-}
-#endif
-
-/// Up to kRayPacket rays starting at t = 0 (neighbouring camera rays, or their shadow rays
-/// toward one light) walking the pairs together, one ray per lane of `kGroups` registers of
-/// type V: each child box against each ray with RayPairTest::hits<true>'s arithmetic and the
-/// ray's own far end t_hi[r]. The visitor may shrink t_hi (nearest hits), re-read at every
-/// step, and returns the rays it is done with (a shadow ray found blocked), which walk no
-/// further. kOrdered takes first the child nearer to the first ray that meets both. kSimd:
-/// built for the instruction set of V (lane_bits), else portable.
-template <class V, class M, int kGroups, bool kSimd, bool kOrdered, class Visit>
-[[gnu::always_inline]] inline void walk_rays(const BvhTree& bvh, const RayBoxTest* tests,
-                                             const double* t_hi, unsigned live, Visit&& visit) {
-    constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
-    static_assert(kLanes * kGroups == kRayPacket);
-    V origin[kGroups][3], inv_dir[kGroups][3];
-    M negative[kGroups][3];
-    for (int g = 0; g < kGroups; ++g)
-        for (int a = 0; a < 3; ++a)
-            for (int l = 0; l < kLanes; ++l) {
-                const RayBoxTest& t = tests[g * kLanes + l];
-                origin[g][a][l] = t.origin[a];
-                inv_dir[g][a][l] = t.inv_dir[a];
-                negative[g][a][l] = t.negative[a] ? -1 : 0;
-            }
-    const V zero = V{} + 0.0;
-    const V far_widen = zero + RayBoxTest::kFarWiden;
-    struct Entry {
-        std::int32_t index;
-        std::uint16_t count;
-        std::uint16_t mask;
-    };
-    Entry stack[256];
-    int top = 0;
-    stack[top++] = {0, 0, static_cast<std::uint16_t>(live)};
-    while (top > 0) {
-        Entry e = stack[--top];
-        const unsigned mask = e.mask & live;
-        if (mask == 0) continue;
-        if (e.count > 0) {
-            live &= ~visit(e.index, e.count, mask);
-            if (live == 0) return;
-            continue;
-        }
-        const BvhPair& p = bvh.pairs[static_cast<size_t>(e.index)];
-        unsigned m[2] = {0, 0};
-        double enter[2][kRayPacket];
-        for (int c = 0; c < 2; ++c)
-            for (int g = 0; g < kGroups; ++g) {
-                V t_lo = zero, t_far;
-                __builtin_memcpy(&t_far, t_hi + g * kLanes, sizeof t_far);
-                for (int a = 0; a < 3; ++a) {
-                    V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
-                    V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
-                    V t0 = negative[g][a] ? t_box_hi : t_box_lo;
-                    V t1 = (negative[g][a] ? t_box_lo : t_box_hi) * far_widen;
+                    // A NaN compares false and leaves the bound as it was.
                     t_lo = t0 > t_lo ? t0 : t_lo;
                     t_far = t1 < t_far ? t1 : t_far;
                 }
@@ -530,22 +426,37 @@ template <class V, class M, int kGroups, bool kSimd, bool kOrdered, class Visit>
 }
 
 #ifdef STRAHL_PACKET_SIMD
-template <bool kOrdered, class Visit>
-__attribute__((target("avx2"))) void walk_rays_avx2(const BvhTree& bvh, const RayBoxTest* tests,
-                                                    const double* t_hi, unsigned live,
-                                                    Visit&& visit) {
-    walk_rays<PacketLanes4, PacketMask4, kRayPacket / 4, true, kOrdered>(bvh, tests, t_hi, live,
-                                                                         visit);
+template <int kWidth, bool kForward, bool kOrdered, class Visit>
+__attribute__((target("avx2"))) void walk_lanes_avx2(const BvhTree& bvh, const RayBoxTest* tests,
+                                                     double lo, const double* t_hi, unsigned live,
+                                                     Visit&& visit) {
+    walk_lanes<PacketLanes4, PacketMask4, kWidth, true, kForward, kOrdered>(bvh, tests, lo, t_hi,
+                                                                            live, visit);
 }
-template <bool kOrdered, class Visit>
-__attribute__((target("avx512f"))) void walk_rays_avx512(const BvhTree& bvh,
-                                                         const RayBoxTest* tests,
-                                                         const double* t_hi, unsigned live,
-                                                         Visit&& visit) {
-    walk_rays<PacketLanes8, PacketMask8, kRayPacket / 8, true, kOrdered>(bvh, tests, t_hi, live,
-                                                                         visit);
+template <int kWidth, bool kForward, bool kOrdered, class Visit>
+__attribute__((target("avx512f"))) void walk_lanes_avx512(const BvhTree& bvh,
+                                                          const RayBoxTest* tests, double lo,
+                                                          const double* t_hi, unsigned live,
+                                                          Visit&& visit) {
+    walk_lanes<PacketLanes8, PacketMask8, kWidth, true, kForward, kOrdered>(bvh, tests, lo, t_hi,
+                                                                            live, visit);
 }
 #endif
+
+/// walk_lanes at the widest SIMD level allowed (simd_level_limit) and available.
+template <int kWidth, bool kForward, bool kOrdered, class Visit>
+void walk_lanes_best(const BvhTree& bvh, const RayBoxTest* tests, double lo, const double* t_hi,
+                     unsigned live, Visit&& visit) {
+#ifdef STRAHL_PACKET_SIMD
+    const SimdLevel level = std::min(simd_level_limit, best_simd_level());
+    if (level == SimdLevel::avx512)
+        return walk_lanes_avx512<kWidth, kForward, kOrdered>(bvh, tests, lo, t_hi, live, visit);
+    if (level == SimdLevel::avx2)
+        return walk_lanes_avx2<kWidth, kForward, kOrdered>(bvh, tests, lo, t_hi, live, visit);
+#endif
+    walk_lanes<PacketLanes4, PacketMask4, kWidth, false, kForward, kOrdered>(bvh, tests, lo, t_hi,
+                                                                             live, visit);
+}
 
 /// Up to kRayPacket rays (bits of `live`; tests[r] = RayBoxTest(ray r), kRayPacket entries)
 /// from t = 0 to t_hi[r] (kRayPacket entries) walking the tree together: `visit(first, count,
@@ -567,14 +478,7 @@ void traverse_rays(const BvhTree& bvh, const RayBoxTest* tests, const double* t_
         visit(bvh.nodes[0].offset, bvh.nodes[0].count, in_root);
         return;
     }
-#ifdef STRAHL_PACKET_SIMD
-    const SimdLevel level = std::min(simd_level_limit, best_simd_level());
-    if (level == SimdLevel::avx512)
-        return walk_rays_avx512<kOrdered>(bvh, tests, t_hi, in_root, visit);
-    if (level == SimdLevel::avx2) return walk_rays_avx2<kOrdered>(bvh, tests, t_hi, in_root, visit);
-#endif
-    walk_rays<PacketLanes4, PacketMask4, kRayPacket / 4, false, kOrdered>(bvh, tests, t_hi, in_root,
-                                                                          visit);
+    walk_lanes_best<kRayPacket, true, kOrdered>(bvh, tests, 0.0, t_hi, in_root, visit);
 }
 
 /// Up to kMaxPacket whole lines (t over all reals) walking the tree together: volume mode's
@@ -600,30 +504,17 @@ void traverse_packet(const BvhTree& bvh, const RayBoxTest* tests, unsigned mask,
         visit(bvh.nodes[0].offset, bvh.nodes[0].count, live);
         return;
     }
-    const double lo = ahead ? 0.0 : -kInfinity;
-#ifdef STRAHL_PACKET_SIMD
-    const SimdLevel walk = std::min(simd_level_limit, best_simd_level());
-    if (walk == SimdLevel::avx512) {
-        if (ahead)
-            walk_packet_avx512<true>(bvh, tests, live, lo, visit);
-        else
-            walk_packet_avx512<false>(bvh, tests, live, lo, visit);
-        return;
-    }
-    if (walk == SimdLevel::avx2) {
-        if (ahead)
-            walk_packet_avx2<true>(bvh, tests, live, lo, visit);
-        else
-            walk_packet_avx2<false>(bvh, tests, live, lo, visit);
-        return;
-    }
-#endif
-    RayPairTest pair_tests[kMaxPacket];
-    for (int r = 0; r < kMaxPacket; ++r) pair_tests[r] = RayPairTest(tests[r]);
+    // Whole lines: no far end, and nothing a visitor could be done with.
+    double t_hi[kMaxPacket];
+    std::fill(t_hi, t_hi + kMaxPacket, kInfinity);
+    auto visit_all = [&](std::int32_t first, int count, unsigned lines) {
+        visit(first, count, lines);
+        return 0u;
+    };
     if (ahead)
-        walk_packet<true>(bvh, pair_tests, live, lo, visit);
+        walk_lanes_best<kMaxPacket, true, false>(bvh, tests, 0.0, t_hi, live, visit_all);
     else
-        walk_packet<false>(bvh, pair_tests, live, lo, visit);
+        walk_lanes_best<kMaxPacket, false, false>(bvh, tests, -kInfinity, t_hi, live, visit_all);
 }
 
 }  // namespace strahl
