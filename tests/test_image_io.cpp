@@ -1,11 +1,16 @@
 // Image files: every output format round-trips, 8-bit formats carry the sRGB curve, float
 // formats stay linear, region images keep their place, and writing never leaves half a file.
+#include <algorithm>
+#include <bit>
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 
 #include "core/diag.h"
+#include "io/image_formats.h"
 #include "io/image_io.h"
 
 namespace fs = std::filesystem;
@@ -50,6 +55,38 @@ TEST_CASE("the sRGB encoding of 8-bit output", "[io]") {
     CHECK(encode_srgb8(0.0031308f) == 10);
     CHECK(encode_srgb8(-1.0f) == 0);   // clamped
     CHECK(encode_srgb8(7.0f) == 255);  // clamped
+}
+
+TEST_CASE("the table encoding of 8-bit output is the formula's, value for value", "[io]") {
+    // Every 4099th float of [0, 1], and wherever the encoding steps up, every float between
+    // the two samples: each threshold is checked at the exact float where it lies.
+    const auto one = std::bit_cast<std::uint32_t>(1.0f);
+    constexpr std::uint32_t kStride = 4099;
+    int mismatches = 0, steps = 0;
+    auto check = [&](std::uint32_t bits) {
+        float v = std::bit_cast<float>(bits);
+        if (encode_srgb8(v) != encode_srgb8_exact(v) && ++mismatches <= 5)
+            FAIL_CHECK("at " << v << ": table " << int(encode_srgb8(v)) << ", formula "
+                             << int(encode_srgb8_exact(v)));
+    };
+    std::uint32_t prev = 0;
+    check(0);
+    for (std::uint32_t bits = kStride; prev < one; bits = std::min(bits + kStride, one)) {
+        check(bits);
+        if (encode_srgb8_exact(std::bit_cast<float>(bits)) !=
+            encode_srgb8_exact(std::bit_cast<float>(prev))) {
+            ++steps;
+            for (std::uint32_t b = prev + 1; b < bits; ++b) check(b);
+        }
+        prev = bits;
+    }
+    CHECK(steps == 255);
+    CHECK(mismatches == 0);
+    for (float v :
+         {-0.0f, -1e-30f, 1e-45f, 1.0000001f, 1e30f, std::numeric_limits<float>::infinity(),
+          -std::numeric_limits<float>::infinity()})
+        CHECK(int(encode_srgb8(v)) == int(encode_srgb8_exact(v)));
+    CHECK(encode_srgb8(std::numeric_limits<float>::quiet_NaN()) == 0);
 }
 
 TEST_CASE("every output format round-trips", "[io]") {

@@ -26,5 +26,7 @@ std::string supported_output_formats();
 
 /// The 8-bit value strahl writes for a linear value: round(255 · sRGB(clamp(v, 0, 1))).
 unsigned char encode_srgb8(float linear);
+/// The same from the formula, a pow per call: the reference encode_srgb8 is tested against.
+unsigned char encode_srgb8_exact(float linear);
 
 }  // namespace strahl

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "core/zeroed_pages.h"
 
 namespace strahl {
 
@@ -15,7 +16,7 @@ struct Image {
     int y_origin = 0;
     int full_width = 0;
     int full_height = 0;
-    std::vector<float> rgb;  ///< width·height·3, rows top to bottom
+    std::vector<float, ZeroedAllocator<float>> rgb;  ///< width·height·3, rows top to bottom
 
     Image() = default;
     Image(int w, int h)
@@ -23,7 +24,7 @@ struct Image {
           height(h),
           full_width(w),
           full_height(h),
-          rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3, 0.0f) {}
+          rgb(static_cast<size_t>(w) * static_cast<size_t>(h) * 3) {}
 
     size_t index(int x, int y) const {
         return (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 3;
