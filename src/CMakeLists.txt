@@ -7,6 +7,7 @@ add_library(strahl_core STATIC
     core/memory_budget.cpp
     core/quartic.cpp
     core/parallel.cpp
+    core/worker_pool.cpp
     core/zeroed_pages.cpp
     geometry/box.cpp
     explain/ray_path.cpp

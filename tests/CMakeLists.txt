@@ -26,6 +26,7 @@ add_executable(strahl_tests
     test_plane.cpp
     test_polygon.cpp
     test_quartic.cpp
+    test_worker_pool.cpp
     test_reintersect.cpp
     test_sampling.cpp
     test_scene_builder.cpp

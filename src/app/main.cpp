@@ -5,12 +5,16 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <new>
 
 #include "app/commands.h"
 #include "core/diag.h"
+#include "io/image_module.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
     using namespace strahl;
     CLI::App app{"strahl: an educational Whitted raytracer, and volumes by ray casting", "strahl"};
     app.set_version_flag("--version", std::string("strahl ") + STRAHL_VERSION);
@@ -52,4 +56,17 @@ int main(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int code = run(argc, argv);
+    // Bad input found while the image library still loads: end now, without waiting the
+    // few tenths of a second the dynamic loader needs to finish a library no one will use.
+    if (strahl::image_module_loading()) {
+        std::fflush(nullptr);
+        std::_Exit(code);
+    }
+    return code;
 }

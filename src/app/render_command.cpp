@@ -11,6 +11,8 @@
 #include "app/progress.h"
 #include "core/diag.h"
 #include "core/memory_budget.h"
+#include "core/parallel.h"
+#include "core/worker_pool.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "render/aov.h"
@@ -58,6 +60,11 @@ Region parse_region(const std::vector<int>& v, int width, int height) {
 int run_render(const RenderArgs& args) {
     std::string output = args.output.empty() ? default_output(args.scene) : args.output;
     check_output_path(output);
+    // The image library loads on a spare core while the scene is read, its tree built and its
+    // pixels rendered. The render's threads are made first: while the loader maps the library,
+    // making a thread would wait for it.
+    reserve_workers(worker_count(args.threads));
+    start_loading_image_module();
 
     auto load_start = std::chrono::steady_clock::now();
     std::vector<std::string> warnings;
@@ -81,8 +88,6 @@ int run_render(const RenderArgs& args) {
     int out_h = options.region.pixels() > 0 ? options.region.height() : image.height;
     check_fits_in_memory(image_bytes(out_w, out_h), fmt::format("a {}x{} image", out_w, out_h),
                          "lower --width and --height, or render it in pieces with --region");
-    // The input is good: load the image library while the scene renders.
-    options.on_started = [] { start_loading_image_module(); };
 
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };

@@ -1,14 +1,11 @@
-// The worker pool behind parallel_for.
+// parallel_for: items handed out one at a time to the workers of core/worker_pool.
 #include "core/parallel.h"
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
 #include <thread>
-#include <vector>
+
+#include "core/worker_pool.h"
 
 namespace strahl {
 
@@ -25,11 +22,7 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
     std::atomic<bool> failed{false};
-    std::exception_ptr failure;
-    std::mutex mutex;
-    std::condition_variable finished_cv;
-    int finished = 0;
-
+    // A worker that throws stops the others at their next item; run_on_workers rethrows.
     auto worker = [&](int id) {
         try {
             for (std::size_t i = next++; i < count && !failed.load(std::memory_order_relaxed);
@@ -38,28 +31,13 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
                 ++done;
             }
         } catch (...) {
-            std::lock_guard lock(mutex);
-            if (!failure) failure = std::current_exception();
             failed = true;
+            throw;
         }
-        std::lock_guard lock(mutex);
-        ++finished;
-        finished_cv.notify_one();
     };
-
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(workers));
-    for (int i = 0; i < workers; ++i) pool.emplace_back(worker, i);
-    {
-        std::unique_lock lock(mutex);
-        while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
-                                     [&] { return finished == workers; })) {
-            if (on_progress)
-                on_progress(static_cast<double>(done.load()) / static_cast<double>(count));
-        }
-    }
-    for (std::thread& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    run_on_workers(workers, worker, [&] {
+        if (on_progress) on_progress(static_cast<double>(done.load()) / static_cast<double>(count));
+    });
     if (on_progress) on_progress(1.0);
 }
 

@@ -4,6 +4,7 @@
 #include <dlfcn.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -21,6 +22,7 @@ constexpr const char* kModuleName = "libstrahl-io.so";
 struct Loader {
     std::once_flag started;
     std::thread thread;
+    std::atomic<bool> finished{false};
     void* handle = nullptr;
     std::string error;
 
@@ -52,6 +54,7 @@ void load() {
         const char* why = dlerror();
         l.error = "cannot load the image module '" + path + "': " + (why ? why : "unknown error");
     }
+    l.finished = true;
 }
 
 }  // namespace
@@ -59,6 +62,11 @@ void load() {
 void start_loading_image_module() {
     Loader& l = loader();
     std::call_once(l.started, [&] { l.thread = std::thread(load); });
+}
+
+bool image_module_loading() {
+    Loader& l = loader();
+    return l.thread.joinable() && !l.finished;
 }
 
 void write_image_via_module(const std::string& path, const Image& image) {

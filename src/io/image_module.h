@@ -12,6 +12,10 @@ namespace strahl {
 /// Starts loading the image module in the background; later calls do nothing.
 void start_loading_image_module();
 
+/// Whether the module is still loading: the process cannot end normally before it has (the
+/// dynamic loader finishes first), so main() ends it at once instead.
+bool image_module_loading();
+
 /// Writes the image through the module (see write_image() in io/image_io.h for what it does),
 /// waiting for the module first. Throws RuntimeFailure if it cannot be loaded or the write
 /// fails, InputError for a bad path.

@@ -5,6 +5,7 @@
 #include <exception>
 #include <new>
 
+#include "core/parallel.h"
 #include "preview/passes.h"
 #include "preview/thickness_view.h"
 #include "render/render.h"
@@ -13,7 +14,7 @@ namespace strahl {
 
 int preview_threads(int requested) {
     if (requested > 0) return requested;
-    return std::max(1, resolve_threads(0) - 1);
+    return std::max(1, worker_count(0) - 1);
 }
 
 ProgressiveRenderer::ProgressiveRenderer(int threads, std::function<void()> on_frame)

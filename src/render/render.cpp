@@ -2,13 +2,12 @@
 #include "render/render.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
-#include <condition_variable>
-#include <exception>
-#include <mutex>
-#include <thread>
 #include <vector>
 
+#include "core/parallel.h"
+#include "core/worker_pool.h"
 #include "render/camera.h"
 #include "render/intersect.h"
 #include "render/sampling.h"
@@ -34,11 +33,6 @@ std::vector<Tile> make_tiles(const Region& r) {
 
 }  // namespace
 
-int resolve_threads(int requested) {
-    if (requested > 0) return requested;
-    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-}
-
 RenderResult blank_result(const Scene& scene, const RenderOptions& options, Region& region) {
     const ImageSettings& settings = scene.image;
     region = options.region;
@@ -63,17 +57,13 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     const std::vector<Vec2> samples = pixel_samples(settings.samples);
     const std::vector<Tile> tiles = make_tiles(region);
     const int threads =
-        std::min(resolve_threads(options.threads), std::max(1, static_cast<int>(tiles.size())));
+        std::min(worker_count(options.threads), std::max(1, static_cast<int>(tiles.size())));
     result.threads = threads;
 
     std::atomic<size_t> next_tile{0};
     std::atomic<long long> pixels_done{0};
     std::vector<RayCounts> counts(static_cast<size_t>(threads));
-    std::mutex mutex;
-    std::condition_variable finished_cv;
-    int finished = 0;
-    // A worker that throws (out of memory) stops the others; render() rethrows after joining.
-    std::exception_ptr failure;
+    // A worker that throws (out of memory) stops the others; run_on_workers rethrows.
     std::atomic<bool> failed{false};
 
     auto render_tiles = [&](size_t id) {
@@ -126,34 +116,20 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
         }
         counts[id] = local;
     };
-    auto worker = [&](size_t id) {
+    auto worker = [&](int id) {
         try {
-            render_tiles(id);
+            render_tiles(static_cast<size_t>(id));
         } catch (...) {
-            std::lock_guard lock(mutex);
-            if (!failure) failure = std::current_exception();
             failed = true;
+            throw;
         }
-        std::lock_guard lock(mutex);
-        ++finished;
-        finished_cv.notify_one();
     };
 
     auto start = std::chrono::steady_clock::now();
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<size_t>(threads));
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker, static_cast<size_t>(i));
-    if (options.on_started) options.on_started();
-    {
-        std::unique_lock lock(mutex);
-        const double total = static_cast<double>(region.pixels());
-        while (!finished_cv.wait_for(lock, std::chrono::milliseconds(100),
-                                     [&] { return finished == threads; })) {
-            if (options.on_progress) options.on_progress(static_cast<double>(pixels_done) / total);
-        }
-    }
-    for (std::thread& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    const double total = static_cast<double>(region.pixels());
+    run_on_workers(threads, worker, [&] {
+        if (options.on_progress) options.on_progress(static_cast<double>(pixels_done) / total);
+    });
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.on_progress) options.on_progress(1.0);

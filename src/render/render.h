@@ -27,10 +27,6 @@ struct RenderOptions {
     Region region;
     /// Called on the calling thread about ten times a second with the fraction done.
     std::function<void(double)> on_progress;
-    /// Called on the calling thread once every worker thread runs: a place to start other
-    /// work (the command line loads the image library there, as a dynamic loader busy with a
-    /// library would make thread creation wait for it).
-    std::function<void()> on_started;
     /// When set to true by another thread (Ctrl-C), workers stop after their current tile.
     const std::atomic<bool>* cancel = nullptr;
 };
@@ -52,8 +48,5 @@ RenderResult render(const Scene& scene, const RenderOptions& options);
 /// (options.region, or the whole image when that is empty), and a result holding a black
 /// image of that size placed in the full frame.
 RenderResult blank_result(const Scene& scene, const RenderOptions& options, Region& region);
-
-/// The number of threads `requested` resolves to (0 = hardware threads, at least 1).
-int resolve_threads(int requested);
 
 }  // namespace strahl
