@@ -167,3 +167,38 @@ TEST_CASE("lexer: describe tokens for messages", "[lexer]") {
     CHECK(describe(tokens[4]) == "'}'");
     CHECK(describe(tokens[5]) == "end of file");
 }
+
+TEST_CASE("lexer: the token stream gives lex()'s tokens one at a time", "[lexer]") {
+    const std::string text = "\xEF\xBB\xBFs 1 2.5 -3e2 # a comment\n  pp 3 \"x\" { }\n";
+    const std::vector<Token> all = lex(text, "t.nff");
+    TokenStream stream(text, "t.nff");
+    for (const Token& expected : all) {
+        CHECK(stream.peek().text == expected.text);
+        Token t = stream.next();
+        CHECK(t.kind == expected.kind);
+        CHECK(t.text == expected.text);
+        CHECK(t.number == expected.number);
+        CHECK(where(t) == where(expected));
+        CHECK(t.loc.file == "t.nff");
+    }
+    // Past the end, the end token again.
+    for (int k = 0; k < 3; ++k) {
+        Token t = stream.next();
+        CHECK(t.kind == TokenKind::end);
+        CHECK(where(t) == where(all.back()));
+    }
+}
+
+TEST_CASE("lexer: the token stream reports a bad character when it reaches it", "[lexer]") {
+    TokenStream stream("s 1 2\n3 ;", "t.nff");
+    CHECK(stream.next().text == "s");
+    CHECK(stream.next().text == "1");
+    CHECK(stream.next().text == "2");
+    // Taking "3" makes the stream read on to the ';'.
+    try {
+        stream.next();
+        FAIL("no error at the ';'");
+    } catch (const InputError& e) {
+        CHECK(e.diagnostic() == "t.nff:2:3: error: unexpected character ';'");
+    }
+}

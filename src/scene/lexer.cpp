@@ -59,27 +59,25 @@ bool is_well_formed_number(std::string_view s) {
     return i == s.size();
 }
 
-class Lexer {
-public:
-    Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+}  // namespace
 
-    std::vector<Token> run() {
-        std::vector<Token> tokens;
+class TokenStream::Lexer {
+public:
+    Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {
         // A UTF-8 byte order mark (some Windows editors write one) is not part of the text.
         if (text_.substr(0, 3) == "\xEF\xBB\xBF") line_start_ = pos_ = 3;
-        while (true) {
-            skip_space_and_comments();
-            if (pos_ >= text_.size()) {
-                tokens.push_back(Token{TokenKind::end, "", 0.0, loc_at(pos_)});
-                return tokens;
-            }
-            tokens.push_back(next_token());
-        }
+    }
+
+    /// The next token; after the last, the end token placed just after the last character.
+    Token next() {
+        skip_space_and_comments();
+        if (pos_ >= text_.size()) return Token{TokenKind::end, "", 0.0, loc_at(pos_)};
+        return next_token();
     }
 
 private:
     std::string_view text_;
-    const std::string& file_;
+    std::string file_;
     size_t pos_ = 0;
     int line_ = 1;
     size_t line_start_ = 0;  ///< offset of the first byte of the current line
@@ -185,10 +183,25 @@ private:
     }
 };
 
-}  // namespace
-
 std::vector<Token> lex(std::string_view text, const std::string& file) {
-    return Lexer(text, file).run();
+    TokenStream stream(text, file);
+    std::vector<Token> tokens;
+    do tokens.push_back(stream.next());
+    while (tokens.back().kind != TokenKind::end);
+    return tokens;
+}
+
+TokenStream::TokenStream(std::string_view text, const std::string& file)
+    : lexer_(std::make_unique<Lexer>(text, file)), current_(lexer_->next()) {}
+
+TokenStream::~TokenStream() = default;
+TokenStream::TokenStream(TokenStream&&) noexcept = default;
+
+Token TokenStream::next() {
+    if (current_.kind == TokenKind::end) return current_;
+    Token t = std::move(current_);
+    current_ = lexer_->next();
+    return t;
 }
 
 std::string printable_char(unsigned char c) {

@@ -1,6 +1,7 @@
 // The NFF reader. NFF is read as a stream of whitespace-separated tokens, not lines: SPD itself
 // writes entities on fewer lines than the spec shows. The native lexer's tokens serve (NFF has
-// identifiers, numbers and # comments), so positions come for free.
+// identifiers, numbers and # comments), so positions come for free; they are read one at a
+// time (TokenStream), and a token kept for a message is a copy.
 #include "scene/nff_reader.h"
 
 #include <array>
@@ -25,8 +26,7 @@ constexpr std::array<std::string_view, 8> kKeywords{"v", "b", "l", "f", "c", "s"
 
 class NffReader {
 public:
-    NffReader(std::vector<Token> tokens, const std::string& name)
-        : tokens_(std::move(tokens)), name_(name) {}
+    NffReader(std::string_view text, const std::string& name) : tokens_(text, name), name_(name) {}
 
     Scene read(std::vector<std::string>* warnings) {
         scene_.source = name_;
@@ -52,11 +52,11 @@ public:
     }
 
 private:
-    const Token& peek() const { return tokens_[pos_]; }
-    const Token& next() { return tokens_[pos_ < tokens_.size() - 1 ? pos_++ : pos_]; }
+    const Token& peek() const { return tokens_.peek(); }
+    Token next() { return tokens_.next(); }
 
     double number(const char* what) {
-        const Token& t = next();
+        const Token t = next();
         if (t.kind != TokenKind::number)
             throw InputError(t.loc, std::string("expected ") + what + ", found " + describe(t));
         if (std::abs(t.number) > limits::kMaxCoordinate)
@@ -71,7 +71,7 @@ private:
         return v;
     }
     int count(const char* what, int lo, int hi) {
-        const Token& t = peek();
+        const Token t = peek();
         double v = number(what);
         if (v != std::floor(v) || v < lo || v > hi)
             throw InputError(t.loc, std::string(what) + " must be a whole number from " +
@@ -80,7 +80,7 @@ private:
         return static_cast<int>(v);
     }
     void keyword(const char* word) {
-        const Token& t = next();
+        const Token t = next();
         if (t.kind != TokenKind::identifier || t.text != word)
             throw InputError(t.loc, std::string("expected '") + word +
                                         "' in the viewpoint, found " + describe(t));
@@ -94,7 +94,7 @@ private:
     }
 
     void statement() {
-        const Token& t = next();
+        const Token t = next();
         if (t.kind != TokenKind::identifier) {
             throw InputError(t.loc,
                              "expected an NFF keyword (v b l f c s p pp), found " + describe(t));
@@ -120,7 +120,7 @@ private:
     Color colour(const char* what) {
         Color c;
         for (int k = 0; k < 3; ++k) {
-            const Token& t = peek();
+            const Token t = peek();
             c[k] = number(what);
             if (c[k] < 0) throw InputError(t.loc, "colour components must not be negative");
         }
@@ -175,7 +175,7 @@ private:
         m.loc = loc;
         m.color = colour("a number (f R G B Kd Ks Shine T ior)");
         auto weight = [&](const char* what) {
-            const Token& t = peek();
+            const Token t = peek();
             double v = number(what);
             if (v < 0.0) throw InputError(t.loc, std::string(what) + " must not be negative");
             return v;
@@ -184,7 +184,7 @@ private:
         double ks = weight("Ks");
         m.shininess = std::min(weight("Shine"), limits::kMaxShininess);
         m.transparency = weight("T");
-        const Token& ior_token = peek();
+        const Token ior_token = peek();
         double ior = number("ior");
         // SPD: Ks is both the mirror weight and the highlight weight; no Fresnel split.
         m.specular = ks;
@@ -206,10 +206,10 @@ private:
 
     void cone(const SourceLoc& loc) {
         Vec3 base = vec3("a number (c base x y z r apex x y z r)");
-        const Token& rb_token = peek();
+        const Token rb_token = peek();
         double rb = number("the base radius");
         Vec3 apex = vec3("a number (apex x y z)");
-        const Token& ra_token = peek();
+        const Token ra_token = peek();
         double ra = number("the apex radius");
         if (rb < 0.0 || ra < 0.0)
             throw InputError(rb < 0.0 ? rb_token.loc : ra_token.loc,
@@ -225,7 +225,7 @@ private:
 
     void sphere(const SourceLoc& loc) {
         Vec3 c = vec3("a number (s x y z r)");
-        const Token& r_token = peek();
+        const Token r_token = peek();
         double r = number("the radius");
         if (r <= 0.0)
             throw InputError(r_token.loc, r < 0.0 ? "negative radii (spheres seen only from "
@@ -241,7 +241,7 @@ private:
         for (int i = 0; i < n; ++i) {
             v[static_cast<size_t>(i)] = vec3("a vertex coordinate");
             if (patch) {
-                const Token& nt = peek();
+                const Token nt = peek();
                 Vec3 nv = vec3("a vertex normal");
                 if (glm::length(nv) == 0.0) throw InputError(nt.loc, "vertex normal is zero");
                 normals[static_cast<size_t>(i)] = glm::normalize(nv);
@@ -277,8 +277,7 @@ private:
         if (skipped_++ == 0) first_skipped_ = loc;
     }
 
-    std::vector<Token> tokens_;
-    size_t pos_ = 0;
+    TokenStream tokens_;
     std::string name_;
     Scene scene_;
     int material_ = 0;
@@ -290,7 +289,7 @@ private:
 }  // namespace
 
 Scene read_nff(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
-    return NffReader(lex(text, name), name).read(warnings);
+    return NffReader(text, name).read(warnings);
 }
 
 }  // namespace strahl
