@@ -82,45 +82,45 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
     CHECK(bad_pair == 0);
     CHECK(visited == bvh.pairs.size());  // one pair per interior node, all reached
 
-    // The quads: every leaf reached exactly once, each child's box holding what lies below it,
-    // 2 to 4 children in use and the unused slots empty, every quad reached once.
-    std::vector<int> leaf_seen(bvh.order.size(), 0), quad_seen(bvh.quads.size(), 0);
-    int bad_quad = 0;
+    // The octs: every leaf reached exactly once, each child's box holding what lies below it,
+    // 2 to 8 children in use and the unused slots empty, every oct reached once.
+    std::vector<int> leaf_seen(bvh.order.size(), 0), oct_seen(bvh.octs.size(), 0);
+    int bad_oct = 0;
     struct Below {
-        std::int32_t quad;
+        std::int32_t oct;
         Bounds box;  // the box its parent holds for it
     };
-    std::vector<Below> quads{{0, bvh.nodes[0].box}};
-    while (!quads.empty()) {
-        Below b = quads.back();
-        quads.pop_back();
-        REQUIRE(static_cast<size_t>(b.quad) < bvh.quads.size());
-        ++quad_seen[static_cast<size_t>(b.quad)];
-        const BvhQuad& q = bvh.quads[static_cast<size_t>(b.quad)];
-        bad_quad += q.slots >= 2 && q.slots <= 4 ? 0 : 1;
-        for (int c = 0; c < 4; ++c) {
+    std::vector<Below> octs{{0, bvh.nodes[0].box}};
+    while (!octs.empty()) {
+        Below b = octs.back();
+        octs.pop_back();
+        REQUIRE(static_cast<size_t>(b.oct) < bvh.octs.size());
+        ++oct_seen[static_cast<size_t>(b.oct)];
+        const BvhOct& q = bvh.octs[static_cast<size_t>(b.oct)];
+        bad_oct += q.slots >= 2 && q.slots <= kOctWidth ? 0 : 1;
+        for (int c = 0; c < kOctWidth; ++c) {
             Bounds box{Vec3{q.lo[0][c], q.lo[1][c], q.lo[2][c]},
                        Vec3{q.hi[0][c], q.hi[1][c], q.hi[2][c]}};
             if (c >= q.slots) {
-                bad_quad += box.empty() ? 0 : 1;
+                bad_oct += box.empty() ? 0 : 1;
                 continue;
             }
-            bad_quad += contains(b.box, box) ? 0 : 1;
+            bad_oct += contains(b.box, box) ? 0 : 1;
             if (q.count[c] == 0) {
-                quads.push_back({q.index[c], box});
+                octs.push_back({q.index[c], box});
                 continue;
             }
             for (int k = q.index[c]; k < q.index[c] + q.count[c]; ++k) {
                 REQUIRE(static_cast<size_t>(k) < bvh.order.size());
                 ++leaf_seen[static_cast<size_t>(k)];
-                bad_quad += contains(box, bounds(bvh.shapes[static_cast<size_t>(k)])) ? 0 : 1;
+                bad_oct += contains(box, bounds(bvh.shapes[static_cast<size_t>(k)])) ? 0 : 1;
             }
         }
     }
-    CHECK(bad_quad == 0);
+    CHECK(bad_oct == 0);
     CHECK(std::all_of(leaf_seen.begin(), leaf_seen.end(), [](int c) { return c == 1; }));
-    CHECK(std::all_of(quad_seen.begin(), quad_seen.end(), [](int c) { return c == 1; }));
-    CHECK(bvh.quads.size() <= bvh.pairs.size());
+    CHECK(std::all_of(oct_seen.begin(), oct_seen.end(), [](int c) { return c == 1; }));
+    CHECK(bvh.octs.size() <= bvh.pairs.size());
 }
 
 /// The structural invariants of a built tree, walked from the root. Returns the depth found.
@@ -483,9 +483,9 @@ void check_spd_scene(const char* name) {
 }
 
 void check_random_scene(int count) {
-    // The single-ray walk runs over the quads in AVX2 where the processor has it, and in
-    // portable code: both must give the loop's answers.
-    const SimdLevel level = GENERATE(SimdLevel::avx2, SimdLevel::portable);
+    // The single-ray walk runs over the octs in AVX-512 or AVX2 where the processor has them,
+    // and in portable code: each must give the loop's answers.
+    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
     const strahl::testing::SimdLimit limit(level);
     INFO(strahl::testing::describe(level));
     Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));

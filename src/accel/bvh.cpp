@@ -165,12 +165,12 @@ std::int32_t pack(BvhTree& bvh, std::int32_t n) {
     return slot;
 }
 
-/// Collapses the subtree under interior node `n` into BvhTree::quads; returns its index there.
+/// Collapses the subtree under interior node `n` into BvhTree::octs; returns its index there.
 std::int32_t collapse(BvhTree& bvh, std::int32_t n) {
     auto node = [&](std::int32_t i) -> const BvhNode& { return bvh.nodes[static_cast<size_t>(i)]; };
-    std::int32_t slot[4] = {n + 1, node(n).offset, 0, 0};
+    std::int32_t slot[kOctWidth] = {n + 1, node(n).offset};
     int used = 2;
-    while (used < 4) {
+    while (used < kOctWidth) {
         // Open the interior child with the largest surface (the likeliest to be entered).
         int open = -1;
         double open_area = -1.0;
@@ -186,10 +186,10 @@ std::int32_t collapse(BvhTree& bvh, std::int32_t n) {
         slot[open] = opened + 1;
         slot[used++] = node(opened).offset;
     }
-    auto at = static_cast<std::int32_t>(bvh.quads.size());
-    bvh.quads.emplace_back();
-    for (int c = 0; c < 4; ++c) {
-        BvhQuad& q = bvh.quads[static_cast<size_t>(at)];
+    auto at = static_cast<std::int32_t>(bvh.octs.size());
+    bvh.octs.emplace_back();
+    for (int c = 0; c < kOctWidth; ++c) {
+        BvhOct& q = bvh.octs[static_cast<size_t>(at)];
         q.slots = static_cast<std::uint8_t>(used);
         for (int a = 0; a < 3; ++a) {
             q.lo[a][c] = c < used ? node(slot[c]).box.lo[a] : kInfinity;
@@ -199,7 +199,7 @@ std::int32_t collapse(BvhTree& bvh, std::int32_t n) {
         q.index[c] = c < used ? node(slot[c]).offset : 0;
         if (c < used && node(slot[c]).count == 0) {
             std::int32_t child = collapse(bvh, slot[c]);
-            bvh.quads[static_cast<size_t>(at)].index[c] = child;
+            bvh.octs[static_cast<size_t>(at)].index[c] = child;
         }
     }
     return at;
@@ -207,10 +207,10 @@ std::int32_t collapse(BvhTree& bvh, std::int32_t n) {
 
 }  // namespace
 
-void collapse_to_quads(BvhTree& bvh) {
-    bvh.quads.clear();
+void collapse_to_octs(BvhTree& bvh) {
+    bvh.octs.clear();
     if (bvh.nodes.empty() || bvh.nodes[0].count > 0) return;
-    bvh.quads.reserve(bvh.nodes.size() / 3 + 1);
+    bvh.octs.reserve(bvh.nodes.size() / 7 + 1);
     collapse(bvh, 0);
 }
 
@@ -248,7 +248,7 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
     for (const Primitive& p : primitives) boxes.push_back(bounds(p.shape));
     Bvh bvh;
     static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes));
-    collapse_to_quads(bvh);
+    collapse_to_octs(bvh);
     bvh.shapes.reserve(bvh.order.size());
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     bvh.build_seconds =

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <type_traits>
 
 #include "accel/bvh_tree.h"
 #include "core/range.h"
@@ -200,21 +201,27 @@ void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, c
     }
 }
 
-/// traverse_pairs over the collapsed tree (BvhTree::quads): the four children of a node against
-/// the ray in the four lanes of PacketLanes4 (one AVX2 register where kAvx2, else SSE2 halves),
-/// with RayPairTest::hits's arithmetic, so the same boxes are entered at the same distances.
-/// kOrdered pushes the children met farthest first, so the nearest is visited next.
-template <bool kForward, bool kOrdered, bool kAvx2, class Visit>
-[[gnu::always_inline]] inline void walk_quads(const BvhTree& bvh, const RayBoxTest& test,
-                                              double t_root, const Range& range, Visit&& visit) {
-    using V = PacketLanes4;
+/// traverse_pairs over the collapsed tree (BvhTree::octs): the eight children of a node against
+/// the ray in the eight lanes of PacketLanes8 (one AVX-512 register at kLevel avx512, two AVX2
+/// ones at avx2, else SSE2 quarters), with RayPairTest::hits's arithmetic, so the same boxes
+/// are entered at the same distances. kOrdered pushes the children met farthest first, so the
+/// nearest is visited next.
+template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
+[[gnu::always_inline]] inline void walk_octs(const BvhTree& bvh, const RayBoxTest& test,
+                                             double t_root, const Range& range, Visit&& visit) {
+    // All eight lanes at once with AVX-512; in two halves of four otherwise (as one vector of
+    // eight, the compiler would take the halves apart lane by lane).
+    using V = std::conditional_t<kLevel == SimdLevel::avx512, PacketLanes8, PacketLanes4>;
+    constexpr int kLanes = sizeof(V) / sizeof(double);
     V origin[3], inv_dir[3];
     std::size_t near_offset[3], far_offset[3];
     for (int a = 0; a < 3; ++a) {
         origin[a] = V{} + test.origin[a];
         inv_dir[a] = V{} + test.inv_dir[a];
-        std::size_t lo = offsetof(BvhQuad, lo) + sizeof(V) * static_cast<std::size_t>(a);
-        std::size_t hi = offsetof(BvhQuad, hi) + sizeof(V) * static_cast<std::size_t>(a);
+        std::size_t lo =
+            offsetof(BvhOct, lo) + sizeof(double) * kOctWidth * static_cast<std::size_t>(a);
+        std::size_t hi =
+            offsetof(BvhOct, hi) + sizeof(double) * kOctWidth * static_cast<std::size_t>(a);
         near_offset[a] = test.negative[a] ? hi : lo;
         far_offset[a] = test.negative[a] ? lo : hi;
     }
@@ -226,8 +233,8 @@ template <bool kForward, bool kOrdered, bool kAvx2, class Visit>
         std::uint16_t count;
         double t_enter;
     };
-    // Each level pushes at most three entries beyond the one it pops.
-    Entry stack[512];
+    // Each level pushes at most seven entries beyond the one it pops.
+    Entry stack[1024];
     int top = 0;
     stack[top++] = {0, 0, t_root};
     while (top > 0) {
@@ -237,39 +244,44 @@ template <bool kForward, bool kOrdered, bool kAvx2, class Visit>
             if (!visit(e.index, e.count)) return;
             continue;
         }
-        const BvhQuad& q = bvh.quads[static_cast<size_t>(e.index)];
+        const BvhOct& q = bvh.octs[static_cast<size_t>(e.index)];
         const char* base = reinterpret_cast<const char*>(&q);
-        V t_lo = zero + range.lo, t_hi = zero + range.hi;
-        for (int a = 0; a < 3; ++a) {
-            V near, far;
-            __builtin_memcpy(&near, base + near_offset[a], sizeof near);
-            __builtin_memcpy(&far, base + far_offset[a], sizeof far);
-            V t0 = (near - origin[a]) * inv_dir[a];
-            V t1 = (far - origin[a]) * inv_dir[a];
-            if constexpr (kForward) {
-                t1 *= far_widen;
-            } else {
-                t0 *= t0 > zero ? near_widen : far_widen;
-                t1 *= t1 > zero ? far_widen : near_widen;
+        unsigned mask = 0;
+        double t[kOctWidth];
+        for (int h = 0; h < kOctWidth / kLanes; ++h) {
+            const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
+            V t_lo = zero + range.lo, t_hi = zero + range.hi;
+            for (int a = 0; a < 3; ++a) {
+                V near, far;
+                __builtin_memcpy(&near, base + near_offset[a] + lane_offset, sizeof near);
+                __builtin_memcpy(&far, base + far_offset[a] + lane_offset, sizeof far);
+                V t0 = (near - origin[a]) * inv_dir[a];
+                V t1 = (far - origin[a]) * inv_dir[a];
+                if constexpr (kForward) {
+                    t1 *= far_widen;
+                } else {
+                    t0 *= t0 > zero ? near_widen : far_widen;
+                    t1 *= t1 > zero ? far_widen : near_widen;
+                }
+                t_lo = t0 > t_lo ? t0 : t_lo;
+                t_hi = t1 < t_hi ? t1 : t_hi;
             }
-            t_lo = t0 > t_lo ? t0 : t_lo;
-            t_hi = t1 < t_hi ? t1 : t_hi;
-        }
-        unsigned mask;
+            unsigned bits;
 #ifdef STRAHL_PACKET_SIMD
-        if constexpr (kAvx2) {
-            mask = lane_bits<_CMP_LE_OQ>(t_lo, t_hi);
-        } else
+            if constexpr (kLevel != SimdLevel::portable) {
+                bits = lane_bits<_CMP_LE_OQ>(t_lo, t_hi);
+            } else
 #endif
-        {
-            auto in = t_lo <= t_hi;
-            mask = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+            {
+                auto in = t_lo <= t_hi;
+                bits = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+            }
+            mask |= bits << (kLanes * h);
+            __builtin_memcpy(t + kLanes * h, &t_lo, sizeof t_lo);
         }
         mask &= (1u << q.slots) - 1u;
         if (mask == 0) continue;
-        double t[4];
-        __builtin_memcpy(t, &t_lo, sizeof t);
-        int child[4], n = 0;
+        int child[kOctWidth], n = 0;
         for (; mask != 0; mask &= mask - 1) {
             int c = std::countr_zero(mask);
             // Insertion by distance, farthest first (ties keep the slot order).
@@ -287,25 +299,34 @@ template <bool kForward, bool kOrdered, bool kAvx2, class Visit>
 
 #ifdef STRAHL_PACKET_SIMD
 template <bool kForward, bool kOrdered, class Visit>
-__attribute__((target("avx2"))) void walk_quads_avx2(const BvhTree& bvh, const RayBoxTest& test,
-                                                     double t_root, const Range& range,
-                                                     Visit&& visit) {
-    walk_quads<kForward, kOrdered, true>(bvh, test, t_root, range, visit);
+__attribute__((target("avx512f"))) void walk_octs_avx512(const BvhTree& bvh, const RayBoxTest& test,
+                                                         double t_root, const Range& range,
+                                                         Visit&& visit) {
+    walk_octs<kForward, kOrdered, SimdLevel::avx512>(bvh, test, t_root, range, visit);
+}
+template <bool kForward, bool kOrdered, class Visit>
+__attribute__((target("avx2"))) void walk_octs_avx2(const BvhTree& bvh, const RayBoxTest& test,
+                                                    double t_root, const Range& range,
+                                                    Visit&& visit) {
+    walk_octs<kForward, kOrdered, SimdLevel::avx2>(bvh, test, t_root, range, visit);
 }
 #endif
 
-/// The walk below the root: over the quads where the tree has them, in AVX2 where the
-/// processor has it, else over the pairs.
+/// The walk below the root: over the octs where the tree has them, in the widest SIMD the
+/// processor has, else over the pairs.
 template <bool kForward, bool kOrdered, class Visit>
 void walk_below_root(const BvhTree& bvh, const RayBoxTest& test, double t_root, const Range& range,
                      Visit&& visit) {
-    if (bvh.quads.empty())
+    if (bvh.octs.empty())
         return traverse_pairs<kForward, kOrdered>(bvh, test, t_root, range, visit);
 #ifdef STRAHL_PACKET_SIMD
-    if (std::min(simd_level_limit, best_simd_level()) >= SimdLevel::avx2)
-        return walk_quads_avx2<kForward, kOrdered>(bvh, test, t_root, range, visit);
+    const SimdLevel level = std::min(simd_level_limit, best_simd_level());
+    if (level == SimdLevel::avx512)
+        return walk_octs_avx512<kForward, kOrdered>(bvh, test, t_root, range, visit);
+    if (level == SimdLevel::avx2)
+        return walk_octs_avx2<kForward, kOrdered>(bvh, test, t_root, range, visit);
 #endif
-    walk_quads<kForward, kOrdered, false>(bvh, test, t_root, range, visit);
+    walk_octs<kForward, kOrdered, SimdLevel::portable>(bvh, test, t_root, range, visit);
 }
 
 /// Visits every leaf whose box the ray meets within `range`. `visit(first, count)` gets a

@@ -29,15 +29,17 @@ struct BvhPair {
     std::uint16_t count[2];  ///< 0 for an interior child, else the leaf's primitive count
 };
 
-/// The tree collapsed for the single-ray walk: each entry holds up to four children's boxes
-/// ([axis][child], four lanes of a SIMD register), taken from two levels of the binary tree,
-/// so a ray takes about half the steps. Unused slots hold an empty box no ray meets.
-struct BvhQuad {
-    double lo[3][4];
-    double hi[3][4];
-    std::int32_t index[4];   ///< an interior child's BvhQuad, or a leaf's first slot in order
-    std::uint16_t count[4];  ///< 0 for an interior child, else the leaf's primitive count
-    std::uint8_t slots = 0;  ///< children in use (2 to 4), the first ones
+/// The tree collapsed for the single-ray walk: each entry holds up to eight children's boxes
+/// ([axis][child], the eight lanes of an AVX-512 register, or two AVX2 ones), taken from up
+/// to three levels of the binary tree, so a ray takes about a third of the steps. Unused slots
+/// hold an empty box no ray meets.
+inline constexpr int kOctWidth = 8;
+struct BvhOct {
+    double lo[3][kOctWidth];
+    double hi[3][kOctWidth];
+    std::int32_t index[kOctWidth];   ///< an interior child's BvhOct, or a leaf's first slot
+    std::uint16_t count[kOctWidth];  ///< 0 for an interior child, else the leaf's primitive count
+    std::uint8_t slots = 0;          ///< children in use (2 to 8), the first ones
 };
 
 struct BvhTree {
@@ -45,9 +47,9 @@ struct BvhTree {
     /// `pairs`, so the rest may be dropped once built (a mesh does, to save memory).
     std::vector<BvhNode> nodes;
     std::vector<BvhPair> pairs;  ///< pairs[0] holds the root's children (if any)
-    /// quads[0] holds the root's children and grandchildren; empty unless collapse_to_quads
+    /// octs[0] holds the root's children and their descendants; empty unless collapse_to_octs
     /// was called (the scene's tree: mesh trees serve packets of lines, which walk the pairs).
-    std::vector<BvhQuad> quads;
+    std::vector<BvhOct> octs;
     std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
     std::vector<std::int32_t> unbounded;  ///< primitives outside the tree
     double build_seconds = 0.0;
@@ -65,8 +67,8 @@ inline constexpr int kRayPacket = 16;
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
 BvhTree build_bvh(std::span<const Bounds> boxes);
 
-/// Fills BvhTree::quads from the binary tree (which must still have its nodes): each quad
-/// takes a node's children and opens the interior ones of largest area until it has four.
-void collapse_to_quads(BvhTree& bvh);
+/// Fills BvhTree::octs from the binary tree (which must still have its nodes): each oct
+/// takes a node's children and opens the interior ones of largest area until it has eight.
+void collapse_to_octs(BvhTree& bvh);
 
 }  // namespace strahl

@@ -15,6 +15,8 @@
 #include "core/cancel.h"
 #include "core/diag.h"
 #include "core/memory_budget.h"
+#include "core/parallel.h"
+#include "core/worker_pool.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "scene/limits.h"
@@ -260,7 +262,11 @@ int run_volume(VolumeArgs& a) {
 
     std::vector<std::string> warnings;
     Scene scene = load_scene(a.scene, &warnings, q.scene_camera);
-    if (!a.map.empty()) start_loading_image_module();
+    if (!a.map.empty()) {
+        // Threads first: while the loader maps the image library, making one would wait.
+        reserve_workers(worker_count(q.threads));
+        start_loading_image_module();
+    }
     for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
 
     ProgressBar bar("measuring", !a.quiet && !a.json && ProgressBar::stderr_is_terminal());
