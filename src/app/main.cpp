@@ -62,10 +62,15 @@ int run(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     const int code = run(argc, argv);
-    // Bad input found while the image library still loads: end now, without waiting the
-    // few tenths of a second the dynamic loader needs to finish a library no one will use.
-    if (strahl::image_module_loading()) {
+    // With the image library in the process (or still loading, after bad input), end at once:
+    // every file is written and closed by now, and a normal exit would wait for the loader and
+    // then run its ~260 libraries' destructors. Sanitizer builds exit normally where they can,
+    // so that LeakSanitizer still checks.
+    if (strahl::image_module_started()) {
         std::fflush(nullptr);
+#if defined(__SANITIZE_ADDRESS__)
+        if (!strahl::image_module_loading()) return code;
+#endif
         std::_Exit(code);
     }
     return code;

@@ -22,6 +22,7 @@ constexpr const char* kModuleName = "libstrahl-io.so";
 struct Loader {
     std::once_flag started;
     std::thread thread;
+    std::atomic<bool> started_loading{false};
     std::atomic<bool> finished{false};
     void* handle = nullptr;
     std::string error;
@@ -61,12 +62,19 @@ void load() {
 
 void start_loading_image_module() {
     Loader& l = loader();
-    std::call_once(l.started, [&] { l.thread = std::thread(load); });
+    std::call_once(l.started, [&] {
+        l.started_loading = true;
+        l.thread = std::thread(load);
+    });
+}
+
+bool image_module_started() {
+    return loader().started_loading;
 }
 
 bool image_module_loading() {
     Loader& l = loader();
-    return l.thread.joinable() && !l.finished;
+    return l.started_loading && !l.finished;
 }
 
 void write_image_via_module(const std::string& path, const Image& image) {

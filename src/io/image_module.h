@@ -12,8 +12,12 @@ namespace strahl {
 /// Starts loading the image module in the background; later calls do nothing.
 void start_loading_image_module();
 
-/// Whether the module is still loading: the process cannot end normally before it has (the
-/// dynamic loader finishes first), so main() ends it at once instead.
+/// Whether the module was ever started loading (and so sits in the process, or soon will):
+/// the process then ends without the normal exit, which would wait for a load in progress and
+/// then run the destructors of the ~260 libraries it brought (about 8 ms), for nothing.
+bool image_module_started();
+
+/// Whether the module is still loading.
 bool image_module_loading();
 
 /// Writes the image through the module (see write_image() in io/image_io.h for what it does),
