@@ -47,7 +47,7 @@ Scene golden_scene(const std::string& name) {
 OIIO::ImageBuf to_srgb8_buffer(const Image& image) {
     OIIO::ImageBuf buf(OIIO::ImageSpec(image.width, image.height, 3, OIIO::TypeDesc::UINT8));
     std::vector<unsigned char> bytes(image.rgb.size());
-    std::transform(image.rgb.begin(), image.rgb.end(), bytes.begin(), encode_srgb8);
+    encode_srgb8(image.rgb, bytes.data());
     buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, bytes.data());
     return buf;
 }

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "core/diag.h"
 #include "io/image_formats.h"
@@ -87,6 +88,17 @@ TEST_CASE("the table encoding of 8-bit output is the formula's, value for value"
           -std::numeric_limits<float>::infinity()})
         CHECK(int(encode_srgb8(v)) == int(encode_srgb8_exact(v)));
     CHECK(encode_srgb8(std::numeric_limits<float>::quiet_NaN()) == 0);
+    // The whole-buffer form gives the same bytes.
+    std::vector<float> values;
+    for (std::uint32_t bits = 0; bits <= one; bits += 9973)
+        values.push_back(std::bit_cast<float>(bits));
+    values.push_back(-2.0f);
+    values.push_back(3.0f);
+    std::vector<unsigned char> bytes(values.size());
+    encode_srgb8(values, bytes.data());
+    int differ = 0;
+    for (size_t i = 0; i < values.size(); ++i) differ += bytes[i] != encode_srgb8_exact(values[i]);
+    CHECK(differ == 0);
 }
 
 TEST_CASE("every output format round-trips", "[io]") {

@@ -2,6 +2,7 @@
 // the command line can check an output path before any work, without loading OpenImageIO.
 #pragma once
 
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -26,6 +27,8 @@ std::string supported_output_formats();
 
 /// The 8-bit value strahl writes for a linear value: round(255 · sRGB(clamp(v, 0, 1))).
 unsigned char encode_srgb8(float linear);
+/// encode_srgb8 of every value, into out[0 .. linear.size()).
+void encode_srgb8(std::span<const float> linear, unsigned char* out);
 /// The same from the formula, a pow per call: the reference encode_srgb8 is tested against.
 unsigned char encode_srgb8_exact(float linear);
 

@@ -92,7 +92,7 @@ void write_image(const std::string& path, const Image& image) {
     OIIO::TypeDesc pixel_type = OIIO::TypeDesc::FLOAT;
     if (!format->linear) {
         bytes.resize(image.rgb.size());
-        std::transform(image.rgb.begin(), image.rgb.end(), bytes.begin(), encode_srgb8);
+        encode_srgb8(image.rgb, bytes.data());
         pixels = bytes.data();
         pixel_type = OIIO::TypeDesc::UINT8;
     }

@@ -117,7 +117,7 @@ void say(Viewer& v, std::string message) {
 void show(Viewer& v, Frame frame) {
     const Image& image = frame.image;
     std::vector<unsigned char> bytes(image.rgb.size());
-    for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = encode_srgb8(image.rgb[i]);
+    encode_srgb8(image.rgb, bytes.data());
     v.api.show(v.window, bytes.data(), image.width, image.height);
     v.shown = std::move(frame);
 }
