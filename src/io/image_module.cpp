@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <condition_variable>
 #include <filesystem>
 #include <mutex>
 #include <thread>
@@ -24,6 +25,8 @@ struct Loader {
     std::thread thread;
     std::atomic<bool> started_loading{false};
     std::atomic<bool> finished{false};
+    std::mutex mutex;  ///< with `done`, for wait_for_image_module
+    std::condition_variable done;
     void* handle = nullptr;
     std::string error;
 
@@ -55,7 +58,9 @@ void load() {
         const char* why = dlerror();
         l.error = "cannot load the image module '" + path + "': " + (why ? why : "unknown error");
     }
+    std::lock_guard lock(l.mutex);
     l.finished = true;
+    l.done.notify_all();
 }
 
 }  // namespace
@@ -75,6 +80,13 @@ bool image_module_started() {
 bool image_module_loading() {
     Loader& l = loader();
     return l.started_loading && !l.finished;
+}
+
+void wait_for_image_module() {
+    Loader& l = loader();
+    if (!l.started_loading) return;
+    std::unique_lock lock(l.mutex);
+    l.done.wait(lock, [&] { return l.finished.load(); });
 }
 
 void write_image_via_module(const std::string& path, const Image& image) {

@@ -20,6 +20,10 @@ bool image_module_started();
 /// Whether the module is still loading.
 bool image_module_loading();
 
+/// Returns once the module has finished loading (or failed to), at once if it never started.
+/// Any thread may wait.
+void wait_for_image_module();
+
 /// Writes the image through the module (see write_image() in io/image_io.h for what it does),
 /// waiting for the module first. Throws RuntimeFailure if it cannot be loaded or the write
 /// fails, InputError for a bad path.
