@@ -63,6 +63,42 @@ struct RayBoxTest {
     static constexpr double kNearWiden = 1.0 - 4.0 * std::numeric_limits<double>::epsilon();
 };
 
+/// One axis of a slab test in the lanes of V: [t0, t1] is where each lane's ray lies between
+/// the axis's two planes (near plane first); narrows [t_lo, t_hi] to it. The distances are
+/// widened by a few ulps so rounding never loses a box the ray grazes; `kForward` (rays that
+/// start at t >= 0, every ray but a volume line) needs only the far one widened: a negative
+/// distance means a box behind the ray whichever way it rounds.
+template <bool kForward, class V>
+[[gnu::always_inline]] inline void clip_slab(V t0, V t1, V& t_lo, V& t_hi) {
+    const V zero = V{} + 0.0;
+    if constexpr (kForward) {
+        t1 *= zero + RayBoxTest::kFarWiden;
+    } else {
+        t0 *= t0 > zero ? zero + RayBoxTest::kNearWiden : zero + RayBoxTest::kFarWiden;
+        t1 *= t1 > zero ? zero + RayBoxTest::kFarWiden : zero + RayBoxTest::kNearWiden;
+    }
+    // A NaN compares false and leaves the bound as it was.
+    t_lo = t0 > t_lo ? t0 : t_lo;
+    t_hi = t1 < t_hi ? t1 : t_hi;
+}
+
+/// The slab test of one ray against as many boxes as V has lanes, stored [axis][box] from
+/// `base` (a BvhPair or a BvhOct): narrows [t_lo, t_hi] per lane to where the ray is inside
+/// the box; a box is met where t_lo <= t_hi after. `near_offset`/`far_offset` are the byte
+/// offsets of each axis's planes the ray meets first and last (so the loads need no branch).
+template <bool kForward, class V>
+[[gnu::always_inline]] inline void slab_lanes(const char* base, const std::size_t* near_offset,
+                                              const std::size_t* far_offset, const V* origin,
+                                              const V* inv_dir, V& t_lo, V& t_hi) {
+    for (int a = 0; a < 3; ++a) {
+        V near, far;
+        __builtin_memcpy(&near, base + near_offset[a], sizeof near);
+        __builtin_memcpy(&far, base + far_offset[a], sizeof far);
+        clip_slab<kForward>((near - origin[a]) * inv_dir[a], (far - origin[a]) * inv_dir[a], t_lo,
+                            t_hi);
+    }
+}
+
 /// Both children of a BvhPair against the ray at once, in two SIMD lanes (GCC/Clang vector
 /// extensions; SSE2 on x86-64). Same rules as RayBoxTest::hits.
 struct RayPairTest {
@@ -87,31 +123,12 @@ struct RayPairTest {
     }
 
     /// Bit c of the result is set when the ray meets child c within [lo, hi]; t_enter[c] is
-    /// where it enters. `kForward` (lo >= 0, every ray but a volume line) needs only the far
-    /// distance widened: a negative one means a box behind the ray whichever way it rounds.
+    /// where it enters (slab_lanes has the rules).
     template <bool kForward>
     int hits(const BvhPair& p, double lo, double hi, double t_enter[2]) const {
         Lanes t_lo{lo, lo}, t_hi{hi, hi};
-        const Lanes zero{0.0, 0.0};
-        const Lanes far_widen{RayBoxTest::kFarWiden, RayBoxTest::kFarWiden};
-        const Lanes near_widen{RayBoxTest::kNearWiden, RayBoxTest::kNearWiden};
-        const char* base = reinterpret_cast<const char*>(&p);
-        for (int a = 0; a < 3; ++a) {
-            Lanes near, far;
-            __builtin_memcpy(&near, base + near_offset[a], sizeof near);
-            __builtin_memcpy(&far, base + far_offset[a], sizeof far);
-            Lanes t0 = (near - origin[a]) * inv_dir[a];
-            Lanes t1 = (far - origin[a]) * inv_dir[a];
-            if constexpr (kForward) {
-                t1 *= far_widen;
-            } else {
-                t0 *= t0 > zero ? near_widen : far_widen;
-                t1 *= t1 > zero ? far_widen : near_widen;
-            }
-            // A NaN compares false and leaves the bound as it was.
-            t_lo = t0 > t_lo ? t0 : t_lo;
-            t_hi = t1 < t_hi ? t1 : t_hi;
-        }
+        slab_lanes<kForward>(reinterpret_cast<const char*>(&p), near_offset, far_offset, origin,
+                             inv_dir, t_lo, t_hi);
         t_enter[0] = t_lo[0];
         t_enter[1] = t_lo[1];
         return (t_lo[0] <= t_hi[0] ? 1 : 0) | (t_lo[1] <= t_hi[1] ? 2 : 0);
@@ -226,8 +243,6 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
         far_offset[a] = test.negative[a] ? lo : hi;
     }
     const V zero = V{} + 0.0;
-    const V far_widen = zero + RayBoxTest::kFarWiden;
-    const V near_widen = zero + RayBoxTest::kNearWiden;
     struct Entry {
         std::int32_t index;
         std::uint16_t count;
@@ -251,21 +266,8 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
         for (int h = 0; h < kOctWidth / kLanes; ++h) {
             const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
             V t_lo = zero + range.lo, t_hi = zero + range.hi;
-            for (int a = 0; a < 3; ++a) {
-                V near, far;
-                __builtin_memcpy(&near, base + near_offset[a] + lane_offset, sizeof near);
-                __builtin_memcpy(&far, base + far_offset[a] + lane_offset, sizeof far);
-                V t0 = (near - origin[a]) * inv_dir[a];
-                V t1 = (far - origin[a]) * inv_dir[a];
-                if constexpr (kForward) {
-                    t1 *= far_widen;
-                } else {
-                    t0 *= t0 > zero ? near_widen : far_widen;
-                    t1 *= t1 > zero ? far_widen : near_widen;
-                }
-                t_lo = t0 > t_lo ? t0 : t_lo;
-                t_hi = t1 < t_hi ? t1 : t_hi;
-            }
+            slab_lanes<kForward>(base + lane_offset, near_offset, far_offset, origin, inv_dir, t_lo,
+                                 t_hi);
             unsigned bits;
 #ifdef STRAHL_PACKET_SIMD
             if constexpr (kLevel != SimdLevel::portable) {
@@ -378,8 +380,6 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                 negative[g][a][l] = t.negative[a] ? -1 : 0;
             }
     const V zero = V{} + 0.0;
-    const V far_widen = zero + RayBoxTest::kFarWiden;
-    const V near_widen = zero + RayBoxTest::kNearWiden;
     struct Entry {
         std::int32_t index;
         std::uint16_t count;
@@ -407,17 +407,8 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                 for (int a = 0; a < 3; ++a) {
                     V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
                     V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
-                    V t0 = negative[g][a] ? t_box_hi : t_box_lo;
-                    V t1 = negative[g][a] ? t_box_lo : t_box_hi;
-                    if constexpr (kForward) {
-                        t1 *= far_widen;
-                    } else {
-                        t0 *= t0 > zero ? near_widen : far_widen;
-                        t1 *= t1 > zero ? far_widen : near_widen;
-                    }
-                    // A NaN compares false and leaves the bound as it was.
-                    t_lo = t0 > t_lo ? t0 : t_lo;
-                    t_far = t1 < t_far ? t1 : t_far;
+                    clip_slab<kForward>(negative[g][a] ? t_box_hi : t_box_lo,
+                                        negative[g][a] ? t_box_lo : t_box_hi, t_lo, t_far);
                 }
                 unsigned bits = 0;
 #ifdef STRAHL_PACKET_SIMD
