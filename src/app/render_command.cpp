@@ -94,7 +94,7 @@ int run_render(const RenderArgs& args) {
     // core to itself ends it early and keeps both cores busy: 10-14 % less wall time for the
     // SPD benchmarks, though their trace time grows by as much.
     if (worker_count(args.threads) >= worker_count(0))
-        options.before_last_worker = [] { wait_for_image_module(); };
+        options.before_last_worker = [] { wait_for_image_module(&interrupted()); };
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };
     InterruptGuard guard;

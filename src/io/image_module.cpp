@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <mutex>
@@ -82,11 +83,13 @@ bool image_module_loading() {
     return l.started_loading && !l.finished;
 }
 
-void wait_for_image_module() {
+void wait_for_image_module(const std::atomic<bool>* cancel) {
     Loader& l = loader();
     if (!l.started_loading) return;
     std::unique_lock lock(l.mutex);
-    l.done.wait(lock, [&] { return l.finished.load(); });
+    // The flag has no way to wake the wait, so it is looked at every few milliseconds.
+    while (!l.done.wait_for(lock, std::chrono::milliseconds(5), [&] { return l.finished.load(); }))
+        if (cancel && cancel->load()) return;
 }
 
 void write_image_via_module(const std::string& path, const Image& image) {

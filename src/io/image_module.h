@@ -3,6 +3,7 @@
 // while it parses and renders, and only waits for it when the image is written.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "render/image.h"
@@ -20,9 +21,9 @@ bool image_module_started();
 /// Whether the module is still loading.
 bool image_module_loading();
 
-/// Returns once the module has finished loading (or failed to), at once if it never started.
-/// Any thread may wait.
-void wait_for_image_module();
+/// Returns once the module has finished loading (or failed to), at once if it never started,
+/// or soon after `cancel` (if given) turns true. Any thread may wait.
+void wait_for_image_module(const std::atomic<bool>* cancel = nullptr);
 
 /// Writes the image through the module (see write_image() in io/image_io.h for what it does),
 /// waiting for the module first. Throws RuntimeFailure if it cannot be loaded or the write
