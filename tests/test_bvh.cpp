@@ -484,8 +484,12 @@ void check_spd_scene(const char* name) {
 
 void check_random_scene(int count) {
     // The single-ray walk runs over the octs in AVX-512 or AVX2 where the processor has them,
-    // and in portable code: each must give the loop's answers.
-    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    // and in portable code: each must give the loop's answers. The largest scene runs at the
+    // best level only (the smaller ones cover the others; under the sanitizers each level of
+    // it takes 18 s).
+    const SimdLevel level = count > 1000
+                                ? SimdLevel::avx512
+                                : GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
     const strahl::testing::SimdLimit limit(level);
     INFO(strahl::testing::describe(level));
     Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));
