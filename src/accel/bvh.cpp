@@ -10,9 +10,6 @@ namespace strahl {
 namespace {
 
 constexpr int kBins = 16;
-/// Relative costs of visiting a node and of testing a primitive, for the SAH.
-constexpr double kTraversalCost = 1.0;
-constexpr double kIntersectCost = 1.0;
 /// Below this depth the SAH decides; deeper, splits are at the median, which bounds the depth
 /// (and the traversal stack) for any input.
 constexpr int kMaxSahDepth = 48;
@@ -32,6 +29,7 @@ double surface_area(const Bounds& b) {
 struct Builder {
     std::vector<Item>& items;
     BvhTree& bvh;
+    double traversal_cost;  ///< of a node visit, in primitive tests
 
     int make_leaf(int node, size_t begin, size_t end) {
         BvhNode& n = bvh.nodes[static_cast<size_t>(node)];
@@ -106,9 +104,8 @@ struct Builder {
                 }
             }
             double area = surface_area(box);
-            double leaf_cost = kIntersectCost * static_cast<double>(n);
-            double split_cost =
-                kTraversalCost + kIntersectCost * (area > 0.0 ? best_cost / area : kInfinity);
+            double leaf_cost = static_cast<double>(n);
+            double split_cost = traversal_cost + (area > 0.0 ? best_cost / area : kInfinity);
             if (best_axis >= 0 && n <= static_cast<size_t>(kMaxLeafSize) && leaf_cost <= split_cost)
                 return make_leaf(node, begin, end);
             if (best_axis >= 0) {
@@ -214,7 +211,7 @@ void collapse_to_octs(BvhTree& bvh) {
     collapse(bvh, 0);
 }
 
-BvhTree build_bvh(std::span<const Bounds> boxes) {
+BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost) {
     auto start = std::chrono::steady_clock::now();
     BvhTree bvh;
     std::vector<Item> items;
@@ -229,7 +226,7 @@ BvhTree build_bvh(std::span<const Bounds> boxes) {
     if (!items.empty()) {
         bvh.nodes.reserve(2 * items.size());
         bvh.order.reserve(items.size());
-        Builder builder{items, bvh};
+        Builder builder{items, bvh, traversal_cost};
         bvh.depth = builder.build(0, items.size(), 0);
         if (bvh.nodes[0].count == 0) {
             bvh.pairs.reserve(bvh.nodes.size() / 2);
@@ -247,7 +244,7 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
     boxes.reserve(primitives.size());
     for (const Primitive& p : primitives) boxes.push_back(bounds(p.shape));
     Bvh bvh;
-    static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes));
+    static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes), kSceneTraversalCost);
     collapse_to_octs(bvh);
     bvh.shapes.reserve(bvh.order.size());
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);

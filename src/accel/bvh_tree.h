@@ -63,9 +63,18 @@ inline constexpr int kMaxPacket = 16;
 /// their shadow rays toward one light.
 inline constexpr int kRayPacket = 16;
 
+/// What visiting a node costs against testing one primitive, for the surface area heuristic.
+/// A mesh's triangles are cheap (they meet a packet of lines in SIMD lanes) and its tree is
+/// walked by packets: 1. The scene's primitives are quadrics with a square root, or whole
+/// meshes, and single rays walk its tree eight children at a time: a quarter, which splits
+/// more finely (SPD rings 6 % and balls 3 % faster; as the mesh tree's cost it made the mesh
+/// benchmark 25 % slower).
+inline constexpr double kMeshTraversalCost = 1.0;
+inline constexpr double kSceneTraversalCost = 0.25;
+
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
 /// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
-BvhTree build_bvh(std::span<const Bounds> boxes);
+BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost = kMeshTraversalCost);
 
 /// Fills BvhTree::octs from the binary tree (which must still have its nodes): each oct
 /// takes a node's children and opens the interior ones of largest area until it has eight.

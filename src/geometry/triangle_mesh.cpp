@@ -16,7 +16,7 @@ TriangleMesh make_triangle_mesh(const std::vector<std::array<Vec3, 3>>& corners,
     std::vector<Bounds> boxes(corners.size());
     for (size_t i = 0; i < corners.size(); ++i)
         for (const Vec3& v : corners[i]) boxes[i].expand(v);
-    BvhTree tree = build_bvh(boxes);
+    BvhTree tree = build_bvh(boxes, kMeshTraversalCost);
     // Degenerate triangles have boxes too (a point is not empty), so none are left out; a
     // non-finite corner would be, and the readers refuse those.
     g->corners.reserve(tree.order.size());
