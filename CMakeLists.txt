@@ -35,6 +35,15 @@ if(STRAHL_SANITIZE)
         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(strahl_options INTERFACE -fsanitize=address,undefined)
 endif()
+# Under the sanitizers the command line's files, Catch2's main and the command-line tests build
+# at -O0: the suite spends its time in the core, which keeps -O1, while those files spend theirs
+# compiling CLI11 and Catch2 (-O0 builds them 2-3x faster). Only files that do not link the
+# core, or that no other file shares inline functions with, may: the linker keeps one copy of
+# each inline function, and a -O0 copy of one the core calls (first_hit, say) slows the core.
+set(strahl_front_end_options "")
+if(STRAHL_SANITIZE AND NOT STRAHL_FUZZ)
+    set(strahl_front_end_options -O0)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(glm CONFIG REQUIRED)

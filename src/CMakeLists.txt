@@ -99,6 +99,9 @@ add_executable(strahl
     preview/viewer.cpp
     preview/window_module.cpp
 )
+set_source_files_properties(app/interrupt.cpp app/main.cpp app/progress.cpp app/ray_command.cpp
+    app/render_command.cpp app/view_command.cpp app/volume_command.cpp
+    PROPERTIES COMPILE_OPTIONS "${strahl_front_end_options}")
 target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
     nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} strahl_options)
 add_dependencies(strahl strahl_io_module)

@@ -6,6 +6,7 @@ include(Catch)
 
 add_library(strahl_test_main OBJECT main.cpp)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
+target_compile_options(strahl_test_main PRIVATE ${strahl_front_end_options})
 
 add_executable(strahl_tests
     test_aov.cpp
@@ -60,6 +61,7 @@ add_executable(strahl_cli_tests test_cli.cpp test_cli_hostile.cpp test_cli_inter
     test_cli_output.cpp test_cli_ray.cpp test_cli_volume.cpp)
 target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main nlohmann_json::nlohmann_json
     strahl_options)
+target_compile_options(strahl_cli_tests PRIVATE ${strahl_front_end_options})
 target_compile_definitions(strahl_cli_tests PRIVATE STRAHL_EXECUTABLE="$<TARGET_FILE:strahl>"
     STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(strahl_cli_tests strahl)
