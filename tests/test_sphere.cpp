@@ -2,8 +2,11 @@
 // out by hand.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
+#include "core/numeric.h"
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -178,4 +181,35 @@ TEST_CASE("sphere: bounds are the centre plus or minus the radius", "[sphere]") 
     Bounds via_shape = bounds(Shape{kOffset});
     CHECK(via_shape.lo == b.lo);
     CHECK(via_shape.hi == b.hi);
+}
+
+TEST_CASE("sphere: the quick miss test turns away only lines that miss", "[sphere]") {
+    // Lines at distances from the centre just outside and just inside the radius, from near and
+    // far, at several scales: passes_clear may turn a line away only if the exact distance
+    // (long double) is beyond the radius, and must let through every line inside it.
+    std::mt19937_64 rng(7);
+    int turned_away = 0;
+    for (double scale : {1e-3, 1.0, 1e4}) {
+        for (int i = 0; i < 20000; ++i) {
+            const double r = scale * strahl::testing::uniform(rng, 0.5, 2.0);
+            const Vec3 across = strahl::testing::random_unit(rng);
+            Vec3 along = glm::normalize(glm::cross(across, strahl::testing::random_unit(rng)));
+            const double gap = std::ldexp(strahl::testing::uniform(rng, -1.0, 1.0),
+                                          -static_cast<int>(strahl::testing::uniform(rng, 1, 50)));
+            const double reach = scale * strahl::testing::uniform(rng, 1.0, 1000.0);
+            const Vec3 o = r * (1.0 + gap) * across - reach * along;
+            const Vec3 d = strahl::testing::uniform(rng, 0.1, 10.0) * along;
+            long double ox = o.x, oy = o.y, oz = o.z, dx = d.x, dy = d.y, dz = d.z;
+            long double cx = oy * dz - oz * dy, cy = oz * dx - ox * dz, cz = ox * dy - oy * dx;
+            long double dist2 = (cx * cx + cy * cy + cz * cz) / (dx * dx + dy * dy + dz * dz);
+            const bool clear = passes_clear(o, d, glm::dot(d, d), r);
+            if (clear) {
+                ++turned_away;
+                INFO("gap " << gap << " scale " << scale);
+                REQUIRE(dist2 > static_cast<long double>(r) * r);
+            }
+            if (gap < -1e-9) REQUIRE_FALSE(clear);
+        }
+    }
+    CHECK(turned_away > 5000);  // the lines well outside are turned away
 }

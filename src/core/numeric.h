@@ -22,6 +22,12 @@ inline constexpr double kParallelRel = 1e-12;
 /// vanishing.
 inline constexpr double kQuarticDoubleRel = 1e-12;
 
+/// solve_centered_quadric first rejects lines that pass farther from the centre than the radius
+/// by this relative margin (of the squared distance), with a test that needs no division. The
+/// margin is far above the rounding of either test, so a line it rejects is one the exact test
+/// misses too: the answers are the same, only sooner.
+inline constexpr double kQuickMissRel = 1e-6;
+
 /// Secondary rays start this far off the surface, scaled by the hit point's magnitude
 /// (mitsuba's (1 + max|p|)·ε), so the offset is right at every scale of the scene.
 inline constexpr double kOffsetRel = 1e-9;
@@ -70,10 +76,20 @@ struct QuadricRoots {
     bool touch = false;  ///< the chord is too short to be anything but a tangent
 };
 
+/// Whether the line o + t·d (dd = |d|²) surely passes farther than `radius` from the centre:
+/// |o × d|² / |d|² is its squared distance, compared without a division (kQuickMissRel). Most
+/// lines a BVH hands to a sphere or a cylinder miss it, and leave here.
+inline bool passes_clear(const Vec3& o, const Vec3& d, double dd, double radius) {
+    Vec3 across = glm::cross(o, d);
+    return glm::dot(across, across) > (1.0 + kQuickMissRel) * (radius * radius) * dd;
+}
+
 template <class V>
 inline bool solve_centered_quadric(const V& o, const V& d, double radius, QuadricRoots& out) {
     double dd = glm::dot(d, d);
     if (!(dd > 0.0)) return false;
+    if constexpr (V::length() == 3)
+        if (passes_clear(o, d, dd, radius)) return false;
     double t_mid = -glm::dot(o, d) / dd;
     V closest = o + t_mid * d;
     double h2 = radius * radius - glm::dot(closest, closest);

@@ -35,6 +35,8 @@ bool runs_parallel(double component, const Vec3& dir) {
 
 /// The chord of the infinite cylinder; false if the line misses it.
 bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& out) {
+    // First the cheap test most lines fail (a line along the axis, d_perp = 0, never does).
+    if (passes_clear(f.o_perp, f.d_perp, glm::dot(f.d_perp, f.d_perp), c.radius)) return false;
     if (runs_parallel(glm::length(f.d_perp), ray.dir)) {
         // Along the axis: inside for ever or never.
         if (glm::dot(f.o_perp, f.o_perp) >= c.radius * c.radius) return false;
