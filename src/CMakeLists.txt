@@ -4,6 +4,7 @@
 add_library(strahl_core STATIC
     accel/bvh.cpp
     core/diag.cpp
+    core/file_output.cpp
     core/memory_budget.cpp
     core/quartic.cpp
     core/parallel.cpp

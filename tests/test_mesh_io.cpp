@@ -2,12 +2,14 @@
 // the diagnostics for malformed ones: golden messages for the text files in
 // tests/data/bad-mesh/ (NAME.EXT with NAME.expected), exact messages for binary files built
 // here, and damaged files that must fail with an InputError and nothing else.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/diag.h"
 #include "golden_diagnostics.h"
 #include "mesh/generate.h"
 #include "mesh/read_mesh.h"
@@ -127,6 +130,39 @@ TEST_CASE("mesh io: binary STL round trip keeps float32 positions exactly", "[me
     CHECK(read.positions.size() == 3 * m.triangles.size());
     CHECK(read.normals.empty());
     check_same_triangles(m, read);
+}
+
+TEST_CASE("mesh io: a write that breaks off keeps the old file and leaves no temporary file",
+          "[mesh]") {
+    TempDir tmp;
+    const fs::path path = tmp.dir / "ball.stl";
+    const Mesh small = make_icosphere(1, 1.0);
+    write_stl_binary(small, path.string());
+    const std::string old_bytes = encode_stl_binary(small);
+    {
+        // A file-size limit below the bigger mesh's size makes its write fail part of the way
+        // through (SIGXFSZ ignored, so the write reports it rather than killing the process).
+        struct rlimit before {};
+        REQUIRE(::getrlimit(RLIMIT_FSIZE, &before) == 0);
+        struct rlimit limited = before;
+        limited.rlim_cur = 4096;
+        auto previous = std::signal(SIGXFSZ, SIG_IGN);
+        REQUIRE(::setrlimit(RLIMIT_FSIZE, &limited) == 0);
+        std::string error;
+        try {
+            write_stl_binary(make_icosphere(4, 1.0), path.string());
+        } catch (const RuntimeFailure& e) {
+            error = e.what();
+        }
+        ::setrlimit(RLIMIT_FSIZE, &before);
+        std::signal(SIGXFSZ, previous);
+        CHECK_THAT(error, Catch::Matchers::StartsWith("cannot write '" + path.string() + "': "));
+    }
+    std::ifstream in(path, std::ios::binary);
+    CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == old_bytes);
+    int files = 0;
+    for ([[maybe_unused]] const auto& entry : fs::directory_iterator(tmp.dir)) ++files;
+    CHECK(files == 1);
 }
 
 TEST_CASE("mesh io: ASCII STL round trip keeps doubles exactly", "[mesh]") {

@@ -4,7 +4,6 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +16,7 @@
 #include <string_view>
 
 #include "core/diag.h"
+#include "core/file_output.h"
 #include "io/image_formats.h"
 
 namespace strahl {
@@ -25,39 +25,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The temporary name sits beside the target (so rename() cannot cross file systems) and
-/// keeps its extension (OpenImageIO picks the format by it).
-fs::path temporary_path(const fs::path& target) {
-    std::string name = fmt::format(".{}.strahl-tmp-{}{}", target.stem().string(),
-                                   static_cast<long>(getpid()), target.extension().string());
-    return target.parent_path() / name;
-}
-
 /// Whether the format's encoder writes into memory here. The encoders' own file handling
 /// misses write errors (PNG reports success for a file cut short by a full disk, libjpeg
-/// exits the process), so they encode into memory and write_file writes the file. TIFF is
+/// exits the process), so they encode into memory and write_durably writes the file. TIFF is
 /// the exception: OpenImageIO 2.4's TIFF writer leaves out the image directory when it
 /// writes to memory, and its file writes do report errors.
 bool encodes_in_memory(const FormatInfo& format) {
     return format.extension != "tif" && format.extension != "tiff";
-}
-
-/// Flushes a written file to the disk, so a crash after the rename cannot leave it empty.
-bool sync_file(const fs::path& path) {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    return f && ::fsync(::fileno(f.get())) == 0;
-}
-
-/// Writes `bytes` to `path` and makes them durable, checking every step.
-void write_file(const fs::path& path, const std::vector<unsigned char>& bytes) {
-    auto why = [] { return std::string(std::strerror(errno != 0 ? errno : EIO)); };
-    errno = 0;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-    if (!f) throw RuntimeFailure(why());
-    if (std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size() ||
-        std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0)
-        throw RuntimeFailure(why());
-    if (std::fclose(f.release()) != 0) throw RuntimeFailure(why());
 }
 
 }  // namespace
@@ -120,16 +94,19 @@ void write_image(const std::string& path, const Image& image) {
     out.reset();
     if (in_memory) {
         try {
-            write_file(temp, encoded);
+            write_durably(temp, std::string_view(reinterpret_cast<const char*>(encoded.data()),
+                                                 encoded.size()));
         } catch (const RuntimeFailure& e) {
             fail(e.what());
         }
     } else if (!sync_file(temp)) {
         fail(std::strerror(errno != 0 ? errno : EIO));
     }
-    std::error_code ec;
-    fs::rename(temp, target, ec);
-    if (ec) fail(ec.message());
+    try {
+        replace_with(temp, target);
+    } catch (const RuntimeFailure& e) {
+        fail(e.what());
+    }
 }
 
 Image read_image(const std::string& path) {

@@ -8,10 +8,9 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <iterator>
 
-#include "core/diag.h"
+#include "core/file_output.h"
 
 namespace strahl {
 
@@ -35,13 +34,6 @@ Vec3 facet_normal(const Mesh& mesh, const std::array<std::int32_t, 3>& t) {
     Vec3 n = glm::cross(corner(mesh, t, 1) - a, corner(mesh, t, 2) - a);
     double len = glm::length(n);
     return len > 0.0 ? n / len : Vec3{0.0};
-}
-
-void write_bytes(const std::string& path, std::string_view bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (out) out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (out) out.close();
-    if (!out) throw RuntimeFailure("cannot write mesh file '" + path + "'");
 }
 
 }  // namespace
@@ -153,19 +145,19 @@ std::string encode_obj(const Mesh& mesh) {
 }
 
 void write_stl_binary(const Mesh& mesh, const std::string& path) {
-    write_bytes(path, encode_stl_binary(mesh));
+    write_file_atomically(path, encode_stl_binary(mesh));
 }
 void write_stl_ascii(const Mesh& mesh, const std::string& path) {
-    write_bytes(path, encode_stl_ascii(mesh));
+    write_file_atomically(path, encode_stl_ascii(mesh));
 }
 void write_ply(const Mesh& mesh, const std::string& path, PlyEncoding encoding) {
-    write_bytes(path, encode_ply(mesh, encoding));
+    write_file_atomically(path, encode_ply(mesh, encoding));
 }
 void write_off(const Mesh& mesh, const std::string& path) {
-    write_bytes(path, encode_off(mesh));
+    write_file_atomically(path, encode_off(mesh));
 }
 void write_obj(const Mesh& mesh, const std::string& path) {
-    write_bytes(path, encode_obj(mesh));
+    write_file_atomically(path, encode_obj(mesh));
 }
 
 }  // namespace strahl

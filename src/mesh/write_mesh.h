@@ -22,7 +22,8 @@ std::string encode_off(const Mesh& mesh);
 /// OBJ, 1-based indices, "f a//a ..." with normals.
 std::string encode_obj(const Mesh& mesh);
 
-/// Writes the encoding to `path`; throws RuntimeFailure if the file cannot be written.
+/// Writes the encoding to `path` (core/file_output.h: the old file stays if the write fails);
+/// throws RuntimeFailure if the file cannot be written.
 void write_stl_binary(const Mesh& mesh, const std::string& path);
 void write_stl_ascii(const Mesh& mesh, const std::string& path);
 void write_ply(const Mesh& mesh, const std::string& path, PlyEncoding encoding);

@@ -1,0 +1,32 @@
+// Writing a file so that a failure at any point leaves the old file as it was and no temporary
+// file: the bytes go to a temporary name beside the target, are synced to the disk and renamed.
+// The image writer (io/image_io.cpp) and the mesh writers share it.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace strahl {
+
+/// The temporary name for `target`: beside it (so the rename cannot cross file systems), hidden,
+/// tagged with the process id, and with the target's extension (an encoder may pick its format
+/// by it).
+std::filesystem::path temporary_path(const std::filesystem::path& target);
+
+/// Writes `bytes` to `path` and syncs them to the disk, checking every step; throws
+/// RuntimeFailure with the system's reason.
+void write_durably(const std::filesystem::path& path, std::string_view bytes);
+
+/// Syncs a file written by someone else to the disk; false (errno set) if that fails.
+bool sync_file(const std::filesystem::path& path);
+
+/// Renames the finished temporary file onto `target`; throws RuntimeFailure with the system's
+/// reason (the caller removes the temporary file).
+void replace_with(const std::filesystem::path& temp, const std::filesystem::path& target);
+
+/// All of the above: `bytes` become the file `path`, or it stays as it was. Throws
+/// RuntimeFailure "cannot write '<path>': <reason>".
+void write_file_atomically(const std::string& path, std::string_view bytes);
+
+}  // namespace strahl
