@@ -25,7 +25,9 @@ TEST_CASE("ray: the cylinder example enters at t = 0.5 and leaves at t = 0.75", 
     CHECK_THAT(r.out, Catch::Contains("last exit to infinity"));
     // The shading tree: the camera ray's hit, its lights' shadow rays, the secondary rays.
     CHECK_THAT(r.out, Catch::Contains("ray at depth 1: hits 'cylinder' at t = 0.5, (15, 8, 7)"));
-    CHECK_THAT(r.out, Catch::Contains("light 2: N.L = -0.879070169: the surface faces away"));
+    CHECK_THAT(r.out, Catch::Contains("light 1: N.L = "));  // no label
+    CHECK_THAT(r.out,
+               Catch::Contains("light 2 'fill': N.L = -0.879070169: the surface faces away"));
     CHECK_THAT(r.out, Catch::Contains("refraction (x 0.7) at depth 2"));
 
     Result j = box.run(strahl("ray " + exercise16() + " --from 61 -6 1 --to -31 22 13 --json"));
@@ -44,6 +46,9 @@ TEST_CASE("ray: the cylinder example enters at t = 0.5 and leaves at t = 0.75", 
     REQUIRE(doc["shading"]["hit"].get<bool>());
     CHECK(doc["shading"]["t"].get<double>() == Approx(0.5).epsilon(1e-12));
     CHECK(doc["shading"]["secondary"].size() == 2);
+    REQUIRE(doc["shading"]["shadow_rays"].size() == 2);
+    CHECK(doc["shading"]["shadow_rays"][0]["light_name"] == "");
+    CHECK(doc["shading"]["shadow_rays"][1]["light_name"] == "fill");
 }
 
 TEST_CASE("ray: a ray needs exactly one of --dir and --to, and a direction", "[ray]") {

@@ -44,6 +44,13 @@ std::string object_name(const Scene& scene, int prim) {
     return fmt::format("{} at {}", shape_name(p.shape), to_string(p.loc));
 }
 
+/// "light 2", or "light 2 'key'" for a light with a label (lights count from 1, as in the file).
+std::string light_name(const Scene& scene, int light) {
+    const std::string& name = scene.lights[static_cast<size_t>(light)].name;
+    return name.empty() ? fmt::format("light {}", light + 1)
+                        : fmt::format("light {} '{}'", light + 1, name);
+}
+
 Vec3 vec_of(const std::vector<double>& v) {
     return {v[0], v[1], v[2]};
 }
@@ -79,16 +86,17 @@ void print_shading(const Scene& scene, const ShadingRecord& r, double factor, in
     fmt::print("{}  ambient {}\n", pad, rgb(r.ambient));
     for (const ShadowRecord& s : r.shadows) {
         if (!s.cast) {
-            fmt::print("{}  light {}: N.L = {}: the surface faces away, no shadow ray\n", pad,
-                       s.light + 1, num(s.n_dot_l));
+            fmt::print("{}  {}: N.L = {}: the surface faces away, no shadow ray\n", pad,
+                       light_name(scene, s.light), num(s.n_dot_l));
             continue;
         }
         std::string fate = s.transmission <= 0.0 ? "blocked"
                            : s.transmission >= 1.0
                                ? "clear"
                                : fmt::format("{} gets through", num(s.transmission));
-        fmt::print("{}  light {}: N.L = {}, shadow ray along {}: {}; adds {}\n", pad, s.light + 1,
-                   num(s.n_dot_l), vec(s.ray.dir), fate, rgb(s.contribution));
+        fmt::print("{}  {}: N.L = {}, shadow ray along {}: {}; adds {}\n", pad,
+                   light_name(scene, s.light), num(s.n_dot_l), vec(s.ray.dir), fate,
+                   rgb(s.contribution));
     }
     if (r.total_internal_reflection) fmt::print("{}  total internal reflection\n", pad);
     if (r.depth_limit) fmt::print("{}  depth limit reached: no secondary rays\n", pad);
@@ -147,6 +155,7 @@ nlohmann::json shading_json(const Scene& scene, const ShadingRecord& r, double f
         json shadows = json::array();
         for (const ShadowRecord& s : r.shadows)
             shadows.push_back({{"light", s.light + 1},
+                               {"light_name", scene.lights[static_cast<size_t>(s.light)].name},
                                {"n_dot_l", s.n_dot_l},
                                {"cast", s.cast},
                                {"transmission", s.transmission},

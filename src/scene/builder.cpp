@@ -216,10 +216,10 @@ void Builder::camera(const syntax::Block& b) {
 }
 
 void Builder::light(const syntax::Block& b) {
-    forbid_label(b);
     BlockReader r(b, schema(b.name));
     Light l;
     l.loc = b.loc;
+    l.name = b.label ? b.label->text : "";
     if (b.name == "point_light") {
         l.kind = LightKind::point;
         l.position = r.vec3("position");

@@ -44,6 +44,7 @@ struct Light {
     Vec3 direction{0.0, -1.0, 0.0};  ///< directional lights: unit, the way the light travels
     Color color{1.0};
     double intensity = 1.0;
+    std::string name;  ///< optional label from the scene file ("" if none)
     SourceLoc loc;
 
     Color radiance() const { return color * intensity; }
