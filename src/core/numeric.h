@@ -22,10 +22,10 @@ inline constexpr double kParallelRel = 1e-12;
 /// vanishing.
 inline constexpr double kQuarticDoubleRel = 1e-12;
 
-/// solve_centered_quadric first rejects lines that pass farther from the centre than the radius
-/// by this relative margin (of the squared distance), with a test that needs no division. The
-/// margin is far above the rounding of either test, so a line it rejects is one the exact test
-/// misses too: the answers are the same, only sooner.
+/// passes_clear (the sphere's and the cylinder's first test) rejects lines that pass farther
+/// from the centre or axis than the radius by this relative margin of the squared distance,
+/// with a test that needs no division. The margin is far above the rounding of either test, so
+/// a line it rejects is one the exact test misses too: the answers are the same, only sooner.
 inline constexpr double kQuickMissRel = 1e-6;
 
 /// Secondary rays start this far off the surface, scaled by the hit point's magnitude
