@@ -23,14 +23,7 @@ std::string system_reason() {
 
 using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
-}  // namespace
-
-fs::path temporary_path(const fs::path& target) {
-    std::string name = fmt::format(".{}.strahl-tmp-{}{}", target.stem().string(),
-                                   static_cast<long>(getpid()), target.extension().string());
-    return target.parent_path() / name;
-}
-
+/// Writes `bytes` to `path` and syncs them to the disk; throws RuntimeFailure with the reason.
 void write_durably(const fs::path& path, std::string_view bytes) {
     errno = 0;
     File f(std::fopen(path.c_str(), "wb"), &std::fclose);
@@ -39,6 +32,14 @@ void write_durably(const fs::path& path, std::string_view bytes) {
         std::fflush(f.get()) != 0 || ::fsync(::fileno(f.get())) != 0)
         throw RuntimeFailure(system_reason());
     if (std::fclose(f.release()) != 0) throw RuntimeFailure(system_reason());
+}
+
+}  // namespace
+
+fs::path temporary_path(const fs::path& target) {
+    std::string name = fmt::format(".{}.strahl-tmp-{}{}", target.stem().string(),
+                                   static_cast<long>(getpid()), target.extension().string());
+    return target.parent_path() / name;
 }
 
 bool sync_file(const fs::path& path) {

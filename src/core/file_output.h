@@ -14,19 +14,16 @@ namespace strahl {
 /// by it).
 std::filesystem::path temporary_path(const std::filesystem::path& target);
 
-/// Writes `bytes` to `path` and syncs them to the disk, checking every step; throws
-/// RuntimeFailure with the system's reason.
-void write_durably(const std::filesystem::path& path, std::string_view bytes);
-
-/// Syncs a file written by someone else to the disk; false (errno set) if that fails.
+/// For a file written by someone else (an encoder that writes its own files) to the temporary
+/// name: syncs it to the disk; false (errno set) if that fails.
 bool sync_file(const std::filesystem::path& path);
 
 /// Renames the finished temporary file onto `target`; throws RuntimeFailure with the system's
 /// reason (the caller removes the temporary file).
 void replace_with(const std::filesystem::path& temp, const std::filesystem::path& target);
 
-/// All of the above: `bytes` become the file `path`, or it stays as it was. Throws
-/// RuntimeFailure "cannot write '<path>': <reason>".
+/// `bytes` become the file `path`, or it stays as it was: written to the temporary name with
+/// every step checked, synced and renamed. Throws RuntimeFailure "cannot write '<path>': <reason>".
 void write_file_atomically(const std::string& path, std::string_view bytes);
 
 }  // namespace strahl

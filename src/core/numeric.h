@@ -88,8 +88,6 @@ template <class V>
 inline bool solve_centered_quadric(const V& o, const V& d, double radius, QuadricRoots& out) {
     double dd = glm::dot(d, d);
     if (!(dd > 0.0)) return false;
-    if constexpr (V::length() == 3)
-        if (passes_clear(o, d, dd, radius)) return false;
     double t_mid = -glm::dot(o, d) / dd;
     V closest = o + t_mid * d;
     double h2 = radius * radius - glm::dot(closest, closest);

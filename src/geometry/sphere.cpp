@@ -6,9 +6,10 @@
 namespace strahl {
 
 std::optional<Hit> first_hit(const Sphere& s, const Ray& ray, Range range) {
+    const Vec3 o = ray.origin - s.center;
+    if (passes_clear(o, ray.dir, glm::dot(ray.dir, ray.dir), s.radius)) return std::nullopt;
     QuadricRoots r;
-    if (!solve_centered_quadric(ray.origin - s.center, ray.dir, s.radius, r) || r.touch)
-        return std::nullopt;
+    if (!solve_centered_quadric(o, ray.dir, s.radius, r) || r.touch) return std::nullopt;
     double t_near = r.t_mid - r.half;
     if (range.surrounds(t_near)) return Hit{t_near, -1, Part::surface};
     double t_far = r.t_mid + r.half;
@@ -17,8 +18,10 @@ std::optional<Hit> first_hit(const Sphere& s, const Ray& ray, Range range) {
 }
 
 void crossings(const Sphere& s, const Ray& line, CrossingList& out) {
+    const Vec3 o = line.origin - s.center;
+    if (passes_clear(o, line.dir, glm::dot(line.dir, line.dir), s.radius)) return;
     QuadricRoots r;
-    if (!solve_centered_quadric(line.origin - s.center, line.dir, s.radius, r)) return;
+    if (!solve_centered_quadric(o, line.dir, s.radius, r)) return;
     if (r.touch) {
         out.push_back({r.t_mid, CrossingKind::touch, Part::surface});
         return;

@@ -27,9 +27,9 @@ namespace fs = std::filesystem;
 
 /// Whether the format's encoder writes into memory here. The encoders' own file handling
 /// misses write errors (PNG reports success for a file cut short by a full disk, libjpeg
-/// exits the process), so they encode into memory and write_durably writes the file. TIFF is
-/// the exception: OpenImageIO 2.4's TIFF writer leaves out the image directory when it
-/// writes to memory, and its file writes do report errors.
+/// exits the process), so they encode into memory and write_file_atomically writes the file. TIFF
+/// is the exception: OpenImageIO 2.4's TIFF writer leaves out the image directory when it writes to
+/// memory, and its file writes do report errors.
 bool encodes_in_memory(const FormatInfo& format) {
     return format.extension != "tif" && format.extension != "tiff";
 }
@@ -93,15 +93,12 @@ void write_image(const std::string& path, const Image& image) {
     if (!out->close()) fail(out->geterror());
     out.reset();
     if (in_memory) {
-        try {
-            write_durably(temp, std::string_view(reinterpret_cast<const char*>(encoded.data()),
-                                                 encoded.size()));
-        } catch (const RuntimeFailure& e) {
-            fail(e.what());
-        }
-    } else if (!sync_file(temp)) {
-        fail(std::strerror(errno != 0 ? errno : EIO));
+        write_file_atomically(
+            path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
+        return;
     }
+    // TIFF: the image library wrote the temporary file itself.
+    if (!sync_file(temp)) fail(std::strerror(errno != 0 ? errno : EIO));
     try {
         replace_with(temp, target);
     } catch (const RuntimeFailure& e) {
