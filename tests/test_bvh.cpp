@@ -118,6 +118,28 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
         }
     }
     CHECK(bad_oct == 0);
+    // Sphere lanes: exactly the children that are leaves of one sphere, holding that sphere.
+    int bad_lane = 0, sphere_lanes = 0;
+    for (size_t i = 0; i < bvh.octs.size(); ++i) {
+        const BvhOct& q = bvh.octs[i];
+        for (int c = 0; c < kOctWidth; ++c) {
+            const bool lane = (q.sphere_lanes >> c & 1u) != 0;
+            const Sphere* sphere =
+                c < q.slots && q.count[c] == 1
+                    ? std::get_if<Sphere>(&bvh.shapes[static_cast<size_t>(q.index[c])])
+                    : nullptr;
+            bad_lane += lane == (sphere != nullptr) ? 0 : 1;
+            if (!lane || !sphere) continue;
+            ++sphere_lanes;
+            const OctSpheres& s = bvh.oct_spheres.at(i);
+            bad_lane += s.center[0][c] == sphere->center.x && s.center[1][c] == sphere->center.y &&
+                                s.center[2][c] == sphere->center.z && s.radius[c] == sphere->radius
+                            ? 0
+                            : 1;
+        }
+    }
+    CHECK(bad_lane == 0);
+    CHECK(bvh.oct_spheres.size() == (sphere_lanes > 0 ? bvh.octs.size() : 0));
     CHECK(std::all_of(leaf_seen.begin(), leaf_seen.end(), [](int c) { return c == 1; }));
     CHECK(std::all_of(oct_seen.begin(), oct_seen.end(), [](int c) { return c == 1; }));
     CHECK(bvh.octs.size() <= bvh.pairs.size());
@@ -525,6 +547,85 @@ TEST_CASE("bvh: a random scene of 200 primitives of every kind, BVH against the 
 }
 TEST_CASE("bvh: a random scene of 1500 primitives of every kind, BVH against the loop", "[bvh]") {
     check_random_scene(1500);
+}
+
+TEST_CASE("bvh: spheres tested in an oct's lanes give first_hit's answers to the bit", "[bvh]") {
+    // The walk tests the one-sphere leaves of an oct eight at once (sphere_lane_hits), with
+    // first_hit's arithmetic step for step: the same hits at the same t, and the same misses,
+    // at every SIMD level. Rays that decide on the last bits: tangent and nearly tangent ones
+    // (the touch threshold), from inside a sphere (its far root), and ranges that end just
+    // before or after a hit.
+    const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
+    const strahl::testing::SimdLimit limit(level);
+    INFO(strahl::testing::describe(level));
+    std::mt19937_64 rng(2718);
+    Scene scene;
+    scene.materials.push_back(Material{});
+    scene.materials.push_back(with_transparency(0.5));
+    const double scale = GENERATE(1e-3, 1.0, 1e4);
+    for (int i = 0; i < 400; ++i) {
+        Sphere s{scale * Vec3{uniform(rng, -10, 10), uniform(rng, -10, 10), uniform(rng, -10, 10)},
+                 scale * uniform(rng, 0.05, 1.5)};
+        scene.primitives.push_back(prim(s, i % 4 == 0 ? 1 : 0));
+    }
+    const Bvh bvh = build_bvh(scene.primitives);
+    check_structure(bvh, scene);
+    REQUIRE_FALSE(bvh.oct_spheres.empty());
+    int differ = 0, hits = 0, far_roots = 0, touches = 0;
+    std::string first_failure;
+    auto compare_ray = [&](const Ray& ray, Range range) {
+        auto ref = closest_hit(scene, nullptr, ray, range);
+        auto got = closest_hit(scene, &bvh, ray, range);
+        const bool same_hit =
+            ref.has_value() == got.has_value() &&
+            (!ref || (ref->t == got->t && ref->prim == got->prim && ref->part == got->part));
+        const bool same_shadow = shadow_transmission(scene, nullptr, ray, range) ==
+                                 shadow_transmission(scene, &bvh, ray, range);
+        if (!(same_hit && same_shadow) && first_failure.empty())
+            first_failure = (same_hit ? "shadow_transmission differs: " : "closest_hit differs: ") +
+                            describe(ray);
+        differ += same_hit && same_shadow ? 0 : 1;
+        hits += ref ? 1 : 0;
+        return ref;
+    };
+    for (int i = 0; i < 6000; ++i) {
+        const auto& target = std::get<Sphere>(scene.primitives[static_cast<size_t>(i % 400)].shape);
+        const Vec3 d = random_unit(rng) * uniform(rng, 0.5, 2.0);
+        const Vec3 across = glm::normalize(glm::cross(d, random_unit(rng)));
+        Ray ray;
+        switch (i % 3) {
+            case 0: {
+                // Passing the centre at 1 ± 1e-15 to 1 ± 1e-5 radii: across the touch threshold
+                // (a chord of kTouchRel radii, 1 - 1.25e-13) and the quick miss's margin.
+                const double off =
+                    1.0 + (i % 2 == 0 ? 1.0 : -1.0) * std::pow(10.0, uniform(rng, -15.0, -5.0));
+                ray = Ray{target.center + off * target.radius * across - 30.0 * scale * d, d};
+                break;
+            }
+            case 1:  // from inside the sphere: the far root
+                ray = Ray{target.center + 0.9 * target.radius * random_unit(rng), d};
+                ++far_roots;
+                break;
+            default:  // through it anywhere
+                ray = Ray{target.center + target.radius * random_unit(rng) - 30.0 * scale * d, d};
+                break;
+        }
+        auto hit = compare_ray(ray, Range::forward());
+        if (!hit) {
+            touches += i % 3 == 0 ? 1 : 0;
+            continue;
+        }
+        // Ranges ending one ulp before, at and one ulp after the hit, and starting at it.
+        for (double hi : {std::nextafter(hit->t, 0.0), hit->t, std::nextafter(hit->t, kInfinity)})
+            compare_ray(ray, Range{0.0, hi});
+        compare_ray(ray, Range{hit->t, kInfinity});
+    }
+    INFO(first_failure);
+    INFO(hits << " hits, " << far_roots << " rays from inside, " << touches
+              << " near-tangent rays that missed");
+    CHECK(differ == 0);
+    CHECK(hits > 6000);
+    CHECK(touches > 100);
 }
 
 TEST_CASE("bvh: rays with negative-zero direction components", "[bvh]") {

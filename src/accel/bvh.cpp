@@ -238,6 +238,31 @@ BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost) {
     return bvh;
 }
 
+namespace {
+
+/// Marks the octs' children that are leaves of one sphere and copies the spheres beside them.
+void fill_sphere_lanes(Bvh& bvh) {
+    std::vector<OctSpheres> spheres(bvh.octs.size());
+    bool any = false;
+    for (size_t i = 0; i < bvh.octs.size(); ++i) {
+        BvhOct& q = bvh.octs[i];
+        OctSpheres& s = spheres[i];
+        s = {};
+        for (int c = 0; c < q.slots; ++c) {
+            if (q.count[c] != 1) continue;
+            const auto* sphere = std::get_if<Sphere>(&bvh.shapes[static_cast<size_t>(q.index[c])]);
+            if (!sphere) continue;
+            for (int a = 0; a < 3; ++a) s.center[a][c] = sphere->center[a];
+            s.radius[c] = sphere->radius;
+            q.sphere_lanes = static_cast<std::uint8_t>(q.sphere_lanes | 1u << c);
+            any = true;
+        }
+    }
+    if (any) bvh.oct_spheres = std::move(spheres);
+}
+
+}  // namespace
+
 Bvh build_bvh(const std::vector<Primitive>& primitives) {
     auto start = std::chrono::steady_clock::now();
     std::vector<Bounds> boxes;
@@ -248,6 +273,7 @@ Bvh build_bvh(const std::vector<Primitive>& primitives) {
     collapse_to_octs(bvh);
     bvh.shapes.reserve(bvh.order.size());
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
+    fill_sphere_lanes(bvh);
     bvh.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // A mesh's own tree is built when the mesh is loaded; it is part of the build all the same.

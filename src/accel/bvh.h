@@ -1,6 +1,7 @@
 // The scene's bounding volume hierarchy: the tree (accel/bvh_tree.h) over the bounded
-// primitives, with their shapes copied in leaf order. Unbounded primitives (planes, infinite
-// cylinders) stay outside it and are tested on every ray.
+// primitives, with their shapes copied in leaf order and the spheres of one-sphere leaves
+// beside their octs (BvhTree::oct_spheres). Unbounded primitives (planes, infinite cylinders)
+// stay outside it and are tested on every ray.
 #pragma once
 
 #include <vector>

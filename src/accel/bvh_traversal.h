@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <limits>
 #include <type_traits>
 
 #include "accel/bvh_tree.h"
+#include "core/numeric.h"
 #include "core/range.h"
 #include "core/ray.h"
 
@@ -23,6 +25,7 @@ namespace strahl {
 /// computed once per ray for the slab tests.
 struct RayBoxTest {
     double origin[3];
+    double dir[3];  ///< for the spheres an oct tests in its lanes
     double inv_dir[3];
     bool negative[3];
 
@@ -30,6 +33,7 @@ struct RayBoxTest {
     explicit RayBoxTest(const Ray& ray) {
         for (int a = 0; a < 3; ++a) {
             origin[a] = ray.origin[a];
+            dir[a] = ray.dir[a];
             inv_dir[a] = 1.0 / ray.dir[a];
             // The sign bit, not `< 0`: for a -0 component 1/-0 = -inf, so the near plane is hi.
             negative[a] = std::signbit(ray.dir[a]);
@@ -39,7 +43,7 @@ struct RayBoxTest {
     /// Whether the ray meets the box within [lo, hi], and where it enters it. std::max and
     /// std::min keep their first argument when the second is the NaN of 0·inf (a ray in a box's
     /// face plane, parallel to it), so such an axis leaves the interval unchanged.
-    bool hits(const Bounds& b, double lo, double hi, double& t_enter) const {
+    [[gnu::always_inline]] bool hits(const Bounds& b, double lo, double hi, double& t_enter) const {
         const double* box_lo = &b.lo.x;
         const double* box_hi = &b.hi.x;
         for (int a = 0; a < 3; ++a) {
@@ -180,6 +184,108 @@ __attribute__((target("avx512f"))) inline unsigned lane_bits(const PacketLanes8&
 
 #endif
 
+/// The comparisons the walks turn into lane bits; false for a NaN, as in scalar code.
+enum class LaneCompare { less, less_equal, greater };
+
+/// Bit l set where lane l of a compares true with lane l of b: one instruction at an AVX
+/// level, lane by lane in portable code (which has four lanes).
+template <LaneCompare kCmp, SimdLevel kLevel, class V>
+[[gnu::always_inline]] inline unsigned compare_lanes(const V& a, const V& b) {
+#ifdef STRAHL_PACKET_SIMD
+    if constexpr (kLevel != SimdLevel::portable) {
+        constexpr int kPredicate = kCmp == LaneCompare::less         ? _CMP_LT_OQ
+                                   : kCmp == LaneCompare::less_equal ? _CMP_LE_OQ
+                                                                     : _CMP_GT_OQ;
+        return lane_bits<kPredicate>(a, b);
+    } else
+#endif
+    {
+        static_assert(sizeof(V) == 4 * sizeof(double));
+        auto in = kCmp == LaneCompare::less         ? a < b
+                  : kCmp == LaneCompare::less_equal ? a <= b
+                                                    : a > b;
+        return static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+    }
+}
+
+#ifdef STRAHL_PACKET_SIMD
+/// The square root of every lane, correctly rounded (as std::sqrt), at an AVX level.
+__attribute__((target("avx2"))) inline void sqrt_lanes(const PacketLanes4& x, PacketLanes4& root) {
+    root = _mm256_sqrt_pd(x);
+}
+__attribute__((target("avx512f"))) inline void sqrt_lanes(const PacketLanes8& x,
+                                                          PacketLanes8& root) {
+    // The masked form: _mm512_sqrt_pd passes GCC an undefined source it warns about.
+    root = _mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x);
+}
+#endif
+
+/// sqrt_lanes at kLevel; lane by lane in portable code.
+template <SimdLevel kLevel, class V>
+[[gnu::always_inline]] inline void lane_sqrt(const V& x, V& root) {
+#ifdef STRAHL_PACKET_SIMD
+    if constexpr (kLevel != SimdLevel::portable) {
+        sqrt_lanes(x, root);
+    } else
+#endif
+    {
+        for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(double)); ++l)
+            root[l] = std::sqrt(x[l]);
+    }
+}
+
+/// The nearest hit of the ray with each sphere in the lanes of V, stored as OctSpheres from
+/// `base` (the first lane's slot): bit l is set where the ray meets sphere l strictly inside
+/// (lo, hi), and t[l] is where. Step for step the arithmetic of first_hit(const Sphere&)
+/// (geometry/sphere.cpp, with passes_clear and solve_centered_quadric from core/numeric.h), so
+/// the same rays hit at the same t, to the bit. `dd` is |dir|², which is > 0 for every ray.
+template <SimdLevel kLevel, class V>
+[[gnu::always_inline]] inline unsigned sphere_lane_hits(const char* base, const V* origin,
+                                                        const V* dir, double dd, double lo,
+                                                        double hi, V& t) {
+    constexpr std::size_t kAxis = sizeof(double) * kOctWidth;
+    V center[3], radius;
+    for (int a = 0; a < 3; ++a)
+        __builtin_memcpy(&center[a], base + kAxis * static_cast<std::size_t>(a), sizeof(V));
+    __builtin_memcpy(&radius, base + offsetof(OctSpheres, radius), sizeof(V));
+    const V zero = V{} + 0.0;
+    const V o[3] = {origin[0] - center[0], origin[1] - center[1], origin[2] - center[2]};
+    // passes_clear: |o × d|² against (1 + kQuickMissRel)·r²·|d|².
+    const V across[3] = {o[1] * dir[2] - dir[1] * o[2], o[2] * dir[0] - dir[2] * o[0],
+                         o[0] * dir[1] - dir[0] * o[1]};
+    const V across2 = across[0] * across[0] + across[1] * across[1] + across[2] * across[2];
+    const V rr = radius * radius;
+    unsigned in = ~compare_lanes<LaneCompare::greater, kLevel>(
+        across2, (zero + (1.0 + kQuickMissRel)) * rr * dd);
+    // solve_centered_quadric, then the nearer root inside the range, else the farther.
+    const V t_mid = -(o[0] * dir[0] + o[1] * dir[1] + o[2] * dir[2]) / dd;
+    const V closest[3] = {o[0] + t_mid * dir[0], o[1] + t_mid * dir[1], o[2] + t_mid * dir[2]};
+    const V h2 = rr - (closest[0] * closest[0] + closest[1] * closest[1] + closest[2] * closest[2]);
+    const V touch_h = (zero + 0.5 * kTouchRel) * radius;
+    in &= ~compare_lanes<LaneCompare::less, kLevel>(h2, zero);
+    in &= ~compare_lanes<LaneCompare::less_equal, kLevel>(h2, touch_h * touch_h);
+    if (in == 0) return 0;
+    V half;
+    lane_sqrt<kLevel>(h2 / dd, half);
+    const V t_near = t_mid - half, t_far = t_mid + half;
+    const V lo_v = zero + lo, hi_v = zero + hi;
+    const unsigned near_in = compare_lanes<LaneCompare::less, kLevel>(lo_v, t_near) &
+                             compare_lanes<LaneCompare::less, kLevel>(t_near, hi_v);
+    const unsigned far_in = compare_lanes<LaneCompare::less, kLevel>(lo_v, t_far) &
+                            compare_lanes<LaneCompare::less, kLevel>(t_far, hi_v);
+    for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(double)); ++l)
+        t[l] = near_in >> l & 1u ? t_near[l] : t_far[l];
+    return in & (near_in | far_in);
+}
+
+/// Whether a walk's visitor takes the hits of the spheres an oct tests in its lanes:
+/// `sphere_hit(slot, t)` for the one-sphere leaf at `slot` of BvhTree::order, met at t inside
+/// the range, returning false to stop the walk. Other visitors get those leaves as leaves.
+template <class Visit>
+concept TakesSphereHits = requires(Visit& v) {
+    { v.sphere_hit(std::int32_t{}, 0.0) } -> std::convertible_to<bool>;
+};
+
 /// The walk below the root, for rays that start at t >= 0 (kForward) or not, nearer child
 /// first (kOrdered, for the nearest hit) or in any order (shadow rays, crossings).
 template <bool kForward, bool kOrdered, class Visit>
@@ -221,8 +327,10 @@ void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, c
 /// traverse_pairs over the collapsed tree (BvhTree::octs): the eight children of a node against
 /// the ray in the eight lanes of PacketLanes8 (one AVX-512 register at kLevel avx512, two AVX2
 /// ones at avx2, else SSE2 quarters), with RayPairTest::hits's arithmetic, so the same boxes
-/// are entered at the same distances. kOrdered pushes the children met farthest first, so the
-/// nearest is visited next.
+/// are entered at the same distances. kOrdered enters the nearest child met next and pushes
+/// the others farthest first. For a visitor that TakesSphereHits, the one-sphere leaves of an
+/// oct (BvhOct::sphere_lanes) are tested in the oct's lanes too (sphere_lane_hits) and only
+/// their hits reach it: no push, no pop, no dispatch on the shape.
 template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
 [[gnu::always_inline]] inline void walk_octs(const BvhTree& bvh, const RayBoxTest& test,
                                              double t_root, const Range& range, Visit&& visit) {
@@ -243,59 +351,101 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
         far_offset[a] = test.negative[a] ? lo : hi;
     }
     const V zero = V{} + 0.0;
+    // The one-sphere leaves are tested in the oct's lanes when the visitor takes their hits.
+    const OctSpheres* spheres = nullptr;
+    V dir[3];
+    const double dd =
+        test.dir[0] * test.dir[0] + test.dir[1] * test.dir[1] + test.dir[2] * test.dir[2];
+    if constexpr (TakesSphereHits<std::remove_reference_t<Visit>>) {
+        if (!bvh.oct_spheres.empty() && dd > 0.0) spheres = bvh.oct_spheres.data();
+        for (int a = 0; a < 3; ++a) dir[a] = zero + test.dir[a];
+    }
     struct Entry {
         std::int32_t index;
         std::uint16_t count;
         double t_enter;
     };
-    // Each level pushes at most seven entries beyond the one it pops.
+    // Each level pushes at most seven entries. The walk goes straight on into the nearest
+    // child it meets, without a push and a pop: most octs are left through one child or two.
     Entry stack[1024];
     int top = 0;
-    stack[top++] = {0, 0, t_root};
-    while (top > 0) {
-        Entry e = stack[--top];
-        if (e.t_enter > range.hi) continue;
+    Entry e{0, 0, t_root};
+    for (;;) {
         if (e.count > 0) {
             if (!visit(e.index, e.count)) return;
-            continue;
-        }
-        const BvhOct& q = bvh.octs[static_cast<size_t>(e.index)];
-        const char* base = reinterpret_cast<const char*>(&q);
-        unsigned mask = 0;
-        double t[kOctWidth];
-        for (int h = 0; h < kOctWidth / kLanes; ++h) {
-            const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
-            V t_lo = zero + range.lo, t_hi = zero + range.hi;
-            slab_lanes<kForward>(base + lane_offset, near_offset, far_offset, origin, inv_dir, t_lo,
-                                 t_hi);
-            unsigned bits;
-#ifdef STRAHL_PACKET_SIMD
-            if constexpr (kLevel != SimdLevel::portable) {
-                bits = lane_bits<_CMP_LE_OQ>(t_lo, t_hi);
-            } else
-#endif
-            {
-                auto in = t_lo <= t_hi;
-                bits = static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
+        } else {
+            const BvhOct& q = bvh.octs[static_cast<size_t>(e.index)];
+            const char* base = reinterpret_cast<const char*>(&q);
+            unsigned mask = 0;
+            double t[kOctWidth];
+            for (int h = 0; h < kOctWidth / kLanes; ++h) {
+                const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
+                V t_lo = zero + range.lo, t_hi = zero + range.hi;
+                slab_lanes<kForward>(base + lane_offset, near_offset, far_offset, origin, inv_dir,
+                                     t_lo, t_hi);
+                mask |= compare_lanes<LaneCompare::less_equal, kLevel>(t_lo, t_hi) << (kLanes * h);
+                __builtin_memcpy(t + kLanes * h, &t_lo, sizeof t_lo);
             }
-            mask |= bits << (kLanes * h);
-            __builtin_memcpy(t + kLanes * h, &t_lo, sizeof t_lo);
+            mask &= (1u << q.slots) - 1u;
+            if constexpr (TakesSphereHits<std::remove_reference_t<Visit>>) {
+                const unsigned in_spheres = mask & q.sphere_lanes;
+                if (spheres && in_spheres != 0) {
+                    mask &= ~in_spheres;
+                    const char* sphere_base =
+                        reinterpret_cast<const char*>(&spheres[static_cast<size_t>(e.index)]);
+                    unsigned hits = 0;
+                    double t_hit[kOctWidth];
+                    for (int h = 0; h < kOctWidth / kLanes; ++h) {
+                        if ((in_spheres >> (kLanes * h) & ((1u << kLanes) - 1u)) == 0) continue;
+                        V t_lanes = zero;
+                        const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
+                        hits |= sphere_lane_hits<kLevel>(sphere_base + lane_offset, origin, dir, dd,
+                                                         range.lo, range.hi, t_lanes)
+                                << (kLanes * h);
+                        __builtin_memcpy(t_hit + kLanes * h, &t_lanes, sizeof t_lanes);
+                    }
+                    hits &= in_spheres;
+                    if (hits != 0) {
+                        for (; hits != 0; hits &= hits - 1) {
+                            const int c = std::countr_zero(hits);
+                            if (!visit.sphere_hit(q.index[c], t_hit[c])) return;
+                        }
+                        // A nearest hit may have shut out children the ray enters beyond it.
+                        for (unsigned m = mask; m != 0; m &= m - 1)
+                            if (t[std::countr_zero(m)] > range.hi)
+                                mask &= ~(1u << std::countr_zero(m));
+                    }
+                }
+            }
+            if (mask != 0) {
+                int near = std::countr_zero(mask);
+                mask &= mask - 1;
+                if (mask != 0) {
+                    // The children after the first, farthest first (ties keep the slot order),
+                    // and the nearest of all kept out to be entered next.
+                    int child[kOctWidth], n = 0;
+                    for (; mask != 0; mask &= mask - 1) {
+                        int c = std::countr_zero(mask);
+                        if (kOrdered && t[c] < t[near]) std::swap(c, near);
+                        int k = n++;
+                        if constexpr (kOrdered)
+                            for (; k > 0 && t[child[k - 1]] < t[c]; --k) child[k] = child[k - 1];
+                        child[k] = c;
+                    }
+                    for (int k = 0; k < n; ++k) {
+                        int c = child[k];
+                        stack[top++] = {q.index[c], q.count[c], t[c]};
+                    }
+                }
+                e = {q.index[near], q.count[near], t[near]};
+                continue;
+            }
         }
-        mask &= (1u << q.slots) - 1u;
-        if (mask == 0) continue;
-        int child[kOctWidth], n = 0;
-        for (; mask != 0; mask &= mask - 1) {
-            int c = std::countr_zero(mask);
-            // Insertion by distance, farthest first (ties keep the slot order).
-            int k = n++;
-            if constexpr (kOrdered)
-                for (; k > 0 && t[child[k - 1]] < t[c]; --k) child[k] = child[k - 1];
-            child[k] = c;
-        }
-        for (int k = 0; k < n; ++k) {
-            int c = child[k];
-            stack[top++] = {q.index[c], q.count[c], t[c]};
-        }
+        // The next entry the ray may still reach.
+        do {
+            if (top == 0) return;
+            e = stack[--top];
+        } while (e.t_enter > range.hi);
     }
 }
 

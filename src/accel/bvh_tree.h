@@ -40,6 +40,16 @@ struct BvhOct {
     std::int32_t index[kOctWidth];   ///< an interior child's BvhOct, or a leaf's first slot
     std::uint16_t count[kOctWidth];  ///< 0 for an interior child, else the leaf's primitive count
     std::uint8_t slots = 0;          ///< children in use (2 to 8), the first ones
+    /// Bit c set: child c is a leaf of one sphere, which the walk tests in the oct's own
+    /// lanes (BvhTree::oct_spheres) instead of visiting the leaf.
+    std::uint8_t sphere_lanes = 0;
+};
+
+/// The spheres of an oct's one-sphere leaves, [axis][child] as the boxes, for the walk to test
+/// eight at once (accel/bvh_traversal.h, sphere_lane_hits) with the sphere's own arithmetic.
+struct OctSpheres {
+    double center[3][kOctWidth];
+    double radius[kOctWidth];
 };
 
 struct BvhTree {
@@ -50,6 +60,9 @@ struct BvhTree {
     /// octs[0] holds the root's children and their descendants; empty unless collapse_to_octs
     /// was called (the scene's tree: mesh trees serve packets of lines, which walk the pairs).
     std::vector<BvhOct> octs;
+    /// oct_spheres[i] belongs to octs[i]; empty unless some oct has sphere lanes (the scene's
+    /// tree fills them, accel/bvh.h).
+    std::vector<OctSpheres> oct_spheres;
     std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
     std::vector<std::int32_t> unbounded;  ///< primitives outside the tree
     double build_seconds = 0.0;

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstddef>
+#include <type_traits>
 
 #include "accel/bvh_traversal.h"
 
@@ -10,12 +12,35 @@ namespace strahl {
 
 namespace {
 
+/// A BVH walk's visitor that hands each primitive of a leaf to `fn(index, shape)`, and the
+/// hits of the spheres an oct tests itself to `on_sphere(index, shape, t)`; either returns
+/// false to stop.
+template <class Fn, class OnSphere>
+struct CandidateVisitor {
+    const Bvh& bvh;
+    Fn& fn;
+    OnSphere& on_sphere;
+    bool go_on = true;
+
+    bool operator()(std::int32_t first, int count) {
+        for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
+            if (!fn(bvh.order[k], bvh.shapes[k])) return go_on = false;
+        return true;
+    }
+    bool sphere_hit(std::int32_t slot, double t) {
+        const auto k = static_cast<size_t>(slot);
+        return go_on = on_sphere(bvh.order[k], bvh.shapes[k], t);
+    }
+};
+
 /// Calls `fn(index, shape)` for every primitive that may meet the ray within `range`: those in
-/// the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. `fn`
-/// returns false to stop.
-template <bool kOrdered, class Fn>
-void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range,
-                    Fn&& fn) {
+/// the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. With
+/// `on_sphere`, a sphere the walk tested itself comes to `on_sphere(index, shape, t)` instead,
+/// only when the ray hits it, nearest at t inside `range` (as first_hit would say). Both return
+/// false to stop.
+template <bool kOrdered, class Fn, class OnSphere = std::nullptr_t>
+void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range, Fn&& fn,
+                    OnSphere on_sphere = nullptr) {
     const auto& prims = scene.primitives;
     if (!bvh) {
         for (size_t i = 0; i < prims.size(); ++i)
@@ -23,11 +48,17 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
         return;
     }
     bool go_on = true;
-    traverse<kOrdered>(*bvh, ray, range, [&](std::int32_t first, int count) {
-        for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
-            if (!fn(bvh->order[k], bvh->shapes[k])) return go_on = false;
-        return true;
-    });
+    if constexpr (std::is_null_pointer_v<OnSphere>) {
+        traverse<kOrdered>(*bvh, ray, range, [&](std::int32_t first, int count) {
+            for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
+                if (!fn(bvh->order[k], bvh->shapes[k])) return go_on = false;
+            return true;
+        });
+    } else {
+        CandidateVisitor<Fn, OnSphere> visitor{*bvh, fn, on_sphere};
+        traverse<kOrdered>(*bvh, ray, range, visitor);
+        go_on = visitor.go_on;
+    }
     if (!go_on) return;
     for (std::int32_t i : bvh->unbounded)
         if (!fn(i, prims[static_cast<size_t>(i)].shape)) return;
@@ -37,15 +68,25 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
 
 std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
     std::optional<Hit> best;
-    for_candidates<true>(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
-        // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
-        if (auto hit = first_hit(shape, ray, range)) {
-            range.hi = hit->t;
-            best = *hit;
-            best->prim = i;
-        }
-        return true;
-    });
+    for_candidates<true>(
+        scene, bvh, ray, range,
+        [&](std::int32_t i, const Shape& shape) {
+            // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
+            if (auto hit = first_hit(shape, ray, range)) {
+                range.hi = hit->t;
+                best = *hit;
+                best->prim = i;
+            }
+            return true;
+        },
+        [&](std::int32_t i, const Shape&, double t) {
+            // Tested against the range as it was when the walk reached the sphere's oct.
+            if (t < range.hi) {
+                range.hi = t;
+                best = Hit{t, i, Part::surface};
+            }
+            return true;
+        });
     return best;
 }
 
@@ -56,8 +97,8 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         return 0.0;
     double passed = 1.0;
     CrossingList crossings_buffer;
-    for_candidates<false>(scene, bvh, ray, range, [&](std::int32_t i, const Shape& shape) {
-        if (!first_hit(shape, ray, range)) return true;
+    // What a primitive the ray hits does to the light.
+    auto pass = [&](std::int32_t i, const Shape& shape) {
         const Material& m =
             scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
         if (m.transparency <= 0.0) {
@@ -70,7 +111,13 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         for (const Crossing& c : crossings_buffer)
             if (c.kind != CrossingKind::touch && range.surrounds(c.t)) passed *= m.transparency;
         return true;
-    });
+    };
+    for_candidates<false>(
+        scene, bvh, ray, range,
+        [&](std::int32_t i, const Shape& shape) {
+            return first_hit(shape, ray, range) ? pass(i, shape) : true;
+        },
+        [&](std::int32_t i, const Shape& shape, double) { return pass(i, shape); });
     return passed;
 }
 
