@@ -550,11 +550,11 @@ TEST_CASE("bvh: a random scene of 1500 primitives of every kind, BVH against the
 }
 
 TEST_CASE("bvh: spheres tested in an oct's lanes give first_hit's answers to the bit", "[bvh]") {
-    // The walk tests the one-sphere leaves of an oct eight at once (sphere_lane_hits), with
-    // first_hit's arithmetic step for step: the same hits at the same t, and the same misses,
-    // at every SIMD level. Rays that decide on the last bits: tangent and nearly tangent ones
-    // (the touch threshold), from inside a sphere (its far root), and ranges that end just
-    // before or after a hit.
+    // The walk tests the one-sphere leaves of an oct eight at once (sphere_hits,
+    // accel/lane_shapes.h), with first_hit's arithmetic step for step: the same hits at the same t,
+    // and the same misses, at every SIMD level. Rays that decide on the last bits: tangent and
+    // nearly tangent ones (the touch threshold), from inside a sphere (its far root), and ranges
+    // that end just before or after a hit.
     const SimdLevel level = GENERATE(SimdLevel::avx512, SimdLevel::avx2, SimdLevel::portable);
     const strahl::testing::SimdLimit limit(level);
     INFO(strahl::testing::describe(level));

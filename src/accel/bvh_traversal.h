@@ -11,13 +11,10 @@
 #include <type_traits>
 
 #include "accel/bvh_tree.h"
-#include "core/numeric.h"
+#include "accel/lane_shapes.h"
+#include "accel/simd_lanes.h"
 #include "core/range.h"
 #include "core/ray.h"
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#endif
 
 namespace strahl {
 
@@ -139,145 +136,6 @@ struct RayPairTest {
     }
 };
 
-/// Which instructions the walks use: portable code (SSE2 pairs at most), or the lanes of AVX2
-/// (four doubles) or AVX-512 (eight) registers, each in functions built for them alone. Every
-/// level gives the same answers, bit for bit.
-enum class SimdLevel { portable, avx2, avx512 };
-
-/// The widest level this processor runs, asked once.
-inline SimdLevel best_simd_level() {
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-    static const SimdLevel best = __builtin_cpu_supports("avx512f") ? SimdLevel::avx512
-                                  : __builtin_cpu_supports("avx2")  ? SimdLevel::avx2
-                                                                    : SimdLevel::portable;
-    return best;
-#else
-    return SimdLevel::portable;
-#endif
-}
-
-/// The widest level the walks may use. Tests lower it to check the narrower walks, which must
-/// give the same answers.
-inline SimdLevel simd_level_limit = SimdLevel::avx512;
-
-using PacketLanes4 = double __attribute__((vector_size(32)));
-using PacketLanes8 = double __attribute__((vector_size(64)));
-using PacketMask4 = long long __attribute__((vector_size(32)));
-using PacketMask8 = long long __attribute__((vector_size(64)));
-
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define STRAHL_PACKET_SIMD 1
-
-/// Bit l set where lane l of a and b compare true by kCmp (_CMP_LE_OQ, ...), as the scalar
-/// comparison would (the ordered predicates are false for a NaN): one compare into a mask.
-/// By reference, so that callers built without the instruction set pass no such registers.
-template <int kCmp>
-__attribute__((target("avx2"))) inline unsigned lane_bits(const PacketLanes4& a,
-                                                          const PacketLanes4& b) {
-    return static_cast<unsigned>(_mm256_movemask_pd(_mm256_cmp_pd(a, b, kCmp)));
-}
-template <int kCmp>
-__attribute__((target("avx512f"))) inline unsigned lane_bits(const PacketLanes8& a,
-                                                             const PacketLanes8& b) {
-    return _mm512_cmp_pd_mask(a, b, kCmp);
-}
-
-#endif
-
-/// The comparisons the walks turn into lane bits; false for a NaN, as in scalar code.
-enum class LaneCompare { less, less_equal, greater };
-
-/// Bit l set where lane l of a compares true with lane l of b: one instruction at an AVX
-/// level, lane by lane in portable code (which has four lanes).
-template <LaneCompare kCmp, SimdLevel kLevel, class V>
-[[gnu::always_inline]] inline unsigned compare_lanes(const V& a, const V& b) {
-#ifdef STRAHL_PACKET_SIMD
-    if constexpr (kLevel != SimdLevel::portable) {
-        constexpr int kPredicate = kCmp == LaneCompare::less         ? _CMP_LT_OQ
-                                   : kCmp == LaneCompare::less_equal ? _CMP_LE_OQ
-                                                                     : _CMP_GT_OQ;
-        return lane_bits<kPredicate>(a, b);
-    } else
-#endif
-    {
-        static_assert(sizeof(V) == 4 * sizeof(double));
-        auto in = kCmp == LaneCompare::less         ? a < b
-                  : kCmp == LaneCompare::less_equal ? a <= b
-                                                    : a > b;
-        return static_cast<unsigned>((in[0] & 1) | (in[1] & 2) | (in[2] & 4) | (in[3] & 8));
-    }
-}
-
-#ifdef STRAHL_PACKET_SIMD
-/// The square root of every lane, correctly rounded (as std::sqrt), at an AVX level.
-__attribute__((target("avx2"))) inline void sqrt_lanes(const PacketLanes4& x, PacketLanes4& root) {
-    root = _mm256_sqrt_pd(x);
-}
-__attribute__((target("avx512f"))) inline void sqrt_lanes(const PacketLanes8& x,
-                                                          PacketLanes8& root) {
-    // The masked form: _mm512_sqrt_pd passes GCC an undefined source it warns about.
-    root = _mm512_mask_sqrt_pd(x, static_cast<__mmask8>(0xFF), x);
-}
-#endif
-
-/// sqrt_lanes at kLevel; lane by lane in portable code.
-template <SimdLevel kLevel, class V>
-[[gnu::always_inline]] inline void lane_sqrt(const V& x, V& root) {
-#ifdef STRAHL_PACKET_SIMD
-    if constexpr (kLevel != SimdLevel::portable) {
-        sqrt_lanes(x, root);
-    } else
-#endif
-    {
-        for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(double)); ++l)
-            root[l] = std::sqrt(x[l]);
-    }
-}
-
-/// The nearest hit of the ray with each sphere in the lanes of V, stored as OctSpheres from
-/// `base` (the first lane's slot): bit l is set where the ray meets sphere l strictly inside
-/// (lo, hi), and t[l] is where. Step for step the arithmetic of first_hit(const Sphere&)
-/// (geometry/sphere.cpp, with passes_clear and solve_centered_quadric from core/numeric.h), so
-/// the same rays hit at the same t, to the bit. `dd` is |dir|², which is > 0 for every ray.
-template <SimdLevel kLevel, class V>
-[[gnu::always_inline]] inline unsigned sphere_lane_hits(const char* base, const V* origin,
-                                                        const V* dir, double dd, double lo,
-                                                        double hi, V& t) {
-    constexpr std::size_t kAxis = sizeof(double) * kOctWidth;
-    V center[3], radius;
-    for (int a = 0; a < 3; ++a)
-        __builtin_memcpy(&center[a], base + kAxis * static_cast<std::size_t>(a), sizeof(V));
-    __builtin_memcpy(&radius, base + offsetof(OctSpheres, radius), sizeof(V));
-    const V zero = V{} + 0.0;
-    const V o[3] = {origin[0] - center[0], origin[1] - center[1], origin[2] - center[2]};
-    // passes_clear: |o × d|² against (1 + kQuickMissRel)·r²·|d|².
-    const V across[3] = {o[1] * dir[2] - dir[1] * o[2], o[2] * dir[0] - dir[2] * o[0],
-                         o[0] * dir[1] - dir[0] * o[1]};
-    const V across2 = across[0] * across[0] + across[1] * across[1] + across[2] * across[2];
-    const V rr = radius * radius;
-    unsigned in = ~compare_lanes<LaneCompare::greater, kLevel>(
-        across2, (zero + (1.0 + kQuickMissRel)) * rr * dd);
-    // solve_centered_quadric, then the nearer root inside the range, else the farther.
-    const V t_mid = -(o[0] * dir[0] + o[1] * dir[1] + o[2] * dir[2]) / dd;
-    const V closest[3] = {o[0] + t_mid * dir[0], o[1] + t_mid * dir[1], o[2] + t_mid * dir[2]};
-    const V h2 = rr - (closest[0] * closest[0] + closest[1] * closest[1] + closest[2] * closest[2]);
-    const V touch_h = (zero + 0.5 * kTouchRel) * radius;
-    in &= ~compare_lanes<LaneCompare::less, kLevel>(h2, zero);
-    in &= ~compare_lanes<LaneCompare::less_equal, kLevel>(h2, touch_h * touch_h);
-    if (in == 0) return 0;
-    V half;
-    lane_sqrt<kLevel>(h2 / dd, half);
-    const V t_near = t_mid - half, t_far = t_mid + half;
-    const V lo_v = zero + lo, hi_v = zero + hi;
-    const unsigned near_in = compare_lanes<LaneCompare::less, kLevel>(lo_v, t_near) &
-                             compare_lanes<LaneCompare::less, kLevel>(t_near, hi_v);
-    const unsigned far_in = compare_lanes<LaneCompare::less, kLevel>(lo_v, t_far) &
-                            compare_lanes<LaneCompare::less, kLevel>(t_far, hi_v);
-    for (int l = 0; l < static_cast<int>(sizeof(V) / sizeof(double)); ++l)
-        t[l] = near_in >> l & 1u ? t_near[l] : t_far[l];
-    return in & (near_in | far_in);
-}
-
 /// Whether a walk's visitor takes the hits of the spheres an oct tests in its lanes:
 /// `sphere_hit(slot, t)` for the one-sphere leaf at `slot` of BvhTree::order, met at t inside
 /// the range, returning false to stop the walk. Other visitors get those leaves as leaves.
@@ -329,8 +187,9 @@ void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, c
 /// ones at avx2, else SSE2 quarters), with RayPairTest::hits's arithmetic, so the same boxes
 /// are entered at the same distances. kOrdered enters the nearest child met next and pushes
 /// the others farthest first. For a visitor that TakesSphereHits, the one-sphere leaves of an
-/// oct (BvhOct::sphere_lanes) are tested in the oct's lanes too (sphere_lane_hits) and only
-/// their hits reach it: no push, no pop, no dispatch on the shape.
+/// oct (BvhOct::sphere_lanes) are tested in the oct's lanes too (sphere_hits in
+/// accel/lane_shapes.h) and only their hits reach it: no push, no pop, no dispatch on the
+/// shape.
 template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
 [[gnu::always_inline]] inline void walk_octs(const BvhTree& bvh, const RayBoxTest& test,
                                              double t_root, const Range& range, Visit&& visit) {
@@ -399,8 +258,18 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
                         if ((in_spheres >> (kLanes * h) & ((1u << kLanes) - 1u)) == 0) continue;
                         V t_lanes = zero;
                         const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
-                        hits |= sphere_lane_hits<kLevel>(sphere_base + lane_offset, origin, dir, dd,
-                                                         range.lo, range.hi, t_lanes)
+                        constexpr std::size_t kAxis = sizeof(double) * kOctWidth;
+                        V center[3], radius;
+                        for (int a = 0; a < 3; ++a)
+                            __builtin_memcpy(
+                                &center[a],
+                                sphere_base + kAxis * static_cast<std::size_t>(a) + lane_offset,
+                                sizeof(V));
+                        __builtin_memcpy(&radius,
+                                         sphere_base + offsetof(OctSpheres, radius) + lane_offset,
+                                         sizeof(V));
+                        hits |= sphere_hits<kLevel>(center, radius, origin, dir, zero + dd,
+                                                    zero + range.lo, zero + range.hi, t_lanes)
                                 << (kLanes * h);
                         __builtin_memcpy(t_hit + kLanes * h, &t_lanes, sizeof t_lanes);
                     }

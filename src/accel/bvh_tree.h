@@ -46,7 +46,7 @@ struct BvhOct {
 };
 
 /// The spheres of an oct's one-sphere leaves, [axis][child] as the boxes, for the walk to test
-/// eight at once (accel/bvh_traversal.h, sphere_lane_hits) with the sphere's own arithmetic.
+/// eight at once (accel/lane_shapes.h, sphere_hits) with the sphere's own arithmetic.
 struct OctSpheres {
     double center[3][kOctWidth];
     double radius[kOctWidth];
