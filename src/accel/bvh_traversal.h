@@ -182,6 +182,29 @@ void traverse_pairs(const BvhTree& bvh, const RayBoxTest& test, double t_root, c
     }
 }
 
+/// The spheres of an oct in `lanes` against the ray (origin and dir in every lane of V, dd =
+/// |dir|²) within `range`: the lanes it hits, and where (t[c]).
+template <SimdLevel kLevel, class V>
+[[gnu::always_inline]] inline unsigned oct_sphere_hits(const OctSpheres& spheres, unsigned lanes,
+                                                       const V* origin, const V* dir, double dd,
+                                                       const Range& range, double* t) {
+    constexpr int kLanes = sizeof(V) / sizeof(double);
+    const V zero = V{} + 0.0;
+    unsigned hits = 0;
+    for (int h = 0; h < kOctWidth / kLanes; ++h) {
+        if ((lanes >> (kLanes * h) & ((1u << kLanes) - 1u)) == 0) continue;
+        V center[3], radius, t_lanes = zero;
+        for (int a = 0; a < 3; ++a)
+            __builtin_memcpy(&center[a], spheres.center[a] + kLanes * h, sizeof(V));
+        __builtin_memcpy(&radius, spheres.radius + kLanes * h, sizeof(V));
+        hits |= sphere_hits<kLevel>(center, radius, origin, dir, zero + dd, zero + range.lo,
+                                    zero + range.hi, t_lanes)
+                << (kLanes * h);
+        __builtin_memcpy(t + kLanes * h, &t_lanes, sizeof t_lanes);
+    }
+    return hits & lanes;
+}
+
 /// traverse_pairs over the collapsed tree (BvhTree::octs): the eight children of a node against
 /// the ray in the eight lanes of PacketLanes8 (one AVX-512 register at kLevel avx512, two AVX2
 /// ones at avx2, else SSE2 quarters), with RayPairTest::hits's arithmetic, so the same boxes
@@ -250,30 +273,10 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
                 const unsigned in_spheres = mask & q.sphere_lanes;
                 if (spheres && in_spheres != 0) {
                     mask &= ~in_spheres;
-                    const char* sphere_base =
-                        reinterpret_cast<const char*>(&spheres[static_cast<size_t>(e.index)]);
-                    unsigned hits = 0;
                     double t_hit[kOctWidth];
-                    for (int h = 0; h < kOctWidth / kLanes; ++h) {
-                        if ((in_spheres >> (kLanes * h) & ((1u << kLanes) - 1u)) == 0) continue;
-                        V t_lanes = zero;
-                        const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
-                        constexpr std::size_t kAxis = sizeof(double) * kOctWidth;
-                        V center[3], radius;
-                        for (int a = 0; a < 3; ++a)
-                            __builtin_memcpy(
-                                &center[a],
-                                sphere_base + kAxis * static_cast<std::size_t>(a) + lane_offset,
-                                sizeof(V));
-                        __builtin_memcpy(&radius,
-                                         sphere_base + offsetof(OctSpheres, radius) + lane_offset,
-                                         sizeof(V));
-                        hits |= sphere_hits<kLevel>(center, radius, origin, dir, zero + dd,
-                                                    zero + range.lo, zero + range.hi, t_lanes)
-                                << (kLanes * h);
-                        __builtin_memcpy(t_hit + kLanes * h, &t_lanes, sizeof t_lanes);
-                    }
-                    hits &= in_spheres;
+                    unsigned hits =
+                        oct_sphere_hits<kLevel>(spheres[static_cast<size_t>(e.index)], in_spheres,
+                                                origin, dir, dd, range, t_hit);
                     if (hits != 0) {
                         for (; hits != 0; hits &= hits - 1) {
                             const int c = std::countr_zero(hits);

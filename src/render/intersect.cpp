@@ -12,14 +12,12 @@ namespace strahl {
 
 namespace {
 
-/// A BVH walk's visitor that hands each primitive of a leaf to `fn(index, shape)`, and the
-/// hits of the spheres an oct tests itself to `on_sphere(index, shape, t)`; either returns
-/// false to stop.
-template <class Fn, class OnSphere>
-struct CandidateVisitor {
+/// A BVH walk's visitor that hands each primitive of a leaf to `fn(index, shape)`, which
+/// returns false to stop.
+template <class Fn>
+struct LeafVisitor {
     const Bvh& bvh;
     Fn& fn;
-    OnSphere& on_sphere;
     bool go_on = true;
 
     bool operator()(std::int32_t first, int count) {
@@ -27,9 +25,17 @@ struct CandidateVisitor {
             if (!fn(bvh.order[k], bvh.shapes[k])) return go_on = false;
         return true;
     }
+};
+
+/// The same, and the hits of the spheres an oct tests itself to `on_sphere(index, shape, t)`,
+/// which returns false to stop too.
+template <class Fn, class OnSphere>
+struct CandidateVisitor : LeafVisitor<Fn> {
+    OnSphere& on_sphere;
+
     bool sphere_hit(std::int32_t slot, double t) {
         const auto k = static_cast<size_t>(slot);
-        return go_on = on_sphere(bvh.order[k], bvh.shapes[k], t);
+        return this->go_on = on_sphere(this->bvh.order[k], this->bvh.shapes[k], t);
     }
 };
 
@@ -47,15 +53,13 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
             if (!fn(static_cast<std::int32_t>(i), prims[i].shape)) return;
         return;
     }
-    bool go_on = true;
+    bool go_on;
     if constexpr (std::is_null_pointer_v<OnSphere>) {
-        traverse<kOrdered>(*bvh, ray, range, [&](std::int32_t first, int count) {
-            for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
-                if (!fn(bvh->order[k], bvh->shapes[k])) return go_on = false;
-            return true;
-        });
+        LeafVisitor<Fn> visitor{*bvh, fn};
+        traverse<kOrdered>(*bvh, ray, range, visitor);
+        go_on = visitor.go_on;
     } else {
-        CandidateVisitor<Fn, OnSphere> visitor{*bvh, fn, on_sphere};
+        CandidateVisitor<Fn, OnSphere> visitor{{*bvh, fn}, on_sphere};
         traverse<kOrdered>(*bvh, ray, range, visitor);
         go_on = visitor.go_on;
     }
