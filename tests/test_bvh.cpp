@@ -40,6 +40,12 @@ bool is_bounded(const Shape& s) {
     return b.finite() && !b.empty();
 }
 
+/// The box the tree holds for slot k: its primitive's, or its piece's.
+Bounds slot_box(const Bvh& bvh, size_t k) {
+    const size_t piece = bvh.pieces.empty() ? 0 : bvh.pieces[k].index;
+    return piece_boxes(bvh.shapes[k]).at(piece);
+}
+
 /// The traversal copies: Bvh::shapes mirrors the order, and each BvhPair holds exactly the
 /// boxes, leaf slices and links of its node's two children.
 void check_packing(const Bvh& bvh, const Scene& scene) {
@@ -113,7 +119,7 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
             for (int k = q.index[c]; k < q.index[c] + q.count[c]; ++k) {
                 REQUIRE(static_cast<size_t>(k) < bvh.order.size());
                 ++leaf_seen[static_cast<size_t>(k)];
-                bad_oct += contains(box, bounds(bvh.shapes[static_cast<size_t>(k)])) ? 0 : 1;
+                bad_oct += contains(box, slot_box(bvh, static_cast<size_t>(k))) ? 0 : 1;
             }
         }
     }
@@ -148,7 +154,8 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
 /// The structural invariants of a built tree, walked from the root. Returns the depth found.
 int check_structure(const Bvh& bvh, const Scene& scene) {
     const size_t n = scene.primitives.size();
-    // Every bounded primitive exactly once in the order, every unbounded one in `unbounded`.
+    // Every bounded primitive once in the order for each of its pieces (once if it is whole),
+    // every unbounded one in `unbounded`.
     std::vector<int> seen(n, 0);
     for (std::int32_t i : bvh.order) {
         REQUIRE(i >= 0);
@@ -161,9 +168,30 @@ int check_structure(const Bvh& bvh, const Scene& scene) {
         seen[static_cast<size_t>(i)] += 100;
     }
     int wrong = 0;
-    for (size_t i = 0; i < n; ++i)
-        wrong += seen[i] != (is_bounded(scene.primitives[i].shape) ? 1 : 100) ? 1 : 0;
+    for (size_t i = 0; i < n; ++i) {
+        const Shape& s = scene.primitives[i].shape;
+        const int pieces = static_cast<int>(piece_boxes(s).size());
+        wrong += seen[i] != (is_bounded(s) ? pieces : 100) ? 1 : 0;
+    }
     CHECK(wrong == 0);
+    // Each slot names a piece of its primitive, each piece of a primitive in one slot.
+    if (!bvh.pieces.empty()) {
+        REQUIRE(bvh.pieces.size() == bvh.order.size());
+        std::vector<std::vector<int>> piece_seen(n);
+        for (size_t k = 0; k < bvh.order.size(); ++k) {
+            const auto i = static_cast<size_t>(bvh.order[k]);
+            const auto count = static_cast<size_t>(bvh.pieces[k].count);
+            piece_seen[i].resize(count, 0);
+            wrong += count == piece_boxes(scene.primitives[i].shape).size() &&
+                             bvh.pieces[k].index < count
+                         ? 0
+                         : 1;
+            if (bvh.pieces[k].index < count) ++piece_seen[i][bvh.pieces[k].index];
+        }
+        for (const auto& p : piece_seen)
+            wrong += std::all_of(p.begin(), p.end(), [](int c) { return c == 1; }) ? 0 : 1;
+        CHECK(wrong == 0);
+    }
     if (bvh.order.empty()) {
         CHECK(bvh.nodes.empty());
         CHECK(bvh.depth == 0);
@@ -194,9 +222,7 @@ int check_structure(const Bvh& bvh, const Scene& scene) {
             }
             for (int k = node.offset; k < node.offset + node.count; ++k) {
                 ++covered[static_cast<size_t>(k)];
-                const Shape& s =
-                    scene.primitives[static_cast<size_t>(bvh.order[static_cast<size_t>(k)])].shape;
-                bad_prim_box += contains(node.box, bounds(s)) ? 0 : 1;
+                bad_prim_box += contains(node.box, slot_box(bvh, static_cast<size_t>(k))) ? 0 : 1;
             }
             continue;
         }
@@ -626,6 +652,41 @@ TEST_CASE("bvh: spheres tested in an oct's lanes give first_hit's answers to the
     CHECK(differ == 0);
     CHECK(hits > 6000);
     CHECK(touches > 100);
+}
+
+TEST_CASE("bvh: a cylinder in pieces gives each crossing once, at the joints too", "[bvh]") {
+    // A long tilted cylinder goes into the tree as pieces, each with its own box; a query
+    // meets the whole cylinder from each piece it reaches, and crossings are kept only by
+    // the piece they belong to. Lines through the joints (where one piece's box ends) and
+    // along the surface must give the loop's crossings and transmissions exactly.
+    const CylinderKind kind = GENERATE(CylinderKind::open, CylinderKind::capped);
+    Scene scene;
+    scene.materials.push_back(with_transparency(0.5));
+    const Cylinder c = make_cylinder(Vec3{-3.0, -2.0, 1.0}, Vec3{4.0, 3.5, -2.0}, 0.25, kind);
+    scene.primitives.push_back(prim(c, 0));
+    const Bvh bvh = build_bvh(scene.primitives);
+    check_structure(bvh, scene);
+    const size_t pieces = piece_boxes(c).size();
+    REQUIRE(pieces >= 2);
+    REQUIRE(bvh.order.size() == pieces);
+    std::mt19937_64 rng(99);
+    Comparison result;
+    const Vec3 across = glm::normalize(glm::cross(c.axis, Vec3{0.0, 0.0, 1.0}));
+    for (int i = 0; i < 4000; ++i) {
+        // A height on a joint, or anywhere; a point on the surface or near it there.
+        const double joint =
+            c.height * static_cast<double>(1 + i % (pieces - 1)) / static_cast<double>(pieces);
+        const double h = i % 2 == 0 ? joint : uniform(rng, -0.1, 1.1) * c.height;
+        const double angle = uniform(rng, 0.0, 6.3);
+        const Vec3 radial = std::cos(angle) * across + std::sin(angle) * glm::cross(c.axis, across);
+        const Vec3 point =
+            c.base + h * c.axis + c.radius * uniform(rng, 0.0, i % 3 == 0 ? 1.0 : 1.2) * radial;
+        const Vec3 dir = i % 5 == 0 ? c.axis : random_unit(rng);
+        compare(scene, bvh, Ray{point - 5.0 * dir, dir}, result);
+    }
+    check(result);
+    CHECK(result.crossings > 4000);
+    CHECK(result.partly_lit > 0);
 }
 
 TEST_CASE("bvh: rays with negative-zero direction components", "[bvh]") {

@@ -138,14 +138,20 @@ void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& 
 
 Bounds bounds(const Cylinder& c) {
     if (c.kind == CylinderKind::infinite) return Bounds::infinite();
-    // The caps are discs of the radius across the axis; their extent along each world axis
-    // is r·sqrt(1 - axis_i²).
+    return bounds_between(c, 0.0, c.height);
+}
+
+Bounds bounds_between(const Cylinder& c, double h_lo, double h_hi) {
+    // The cross-sections are discs of the radius across the axis; their extent along each
+    // world axis is r·sqrt(1 - axis_i²).
     Vec3 e = c.radius * glm::sqrt(glm::max(Vec3{0.0}, Vec3{1.0} - c.axis * c.axis));
+    Vec3 lo = h_lo <= 0.0 ? c.base : c.base + h_lo * c.axis;
+    Vec3 hi = h_hi >= c.height ? c.top : c.base + h_hi * c.axis;
     Bounds b;
-    b.expand(c.base - e);
-    b.expand(c.base + e);
-    b.expand(c.top - e);
-    b.expand(c.top + e);
+    b.expand(lo - e);
+    b.expand(lo + e);
+    b.expand(hi - e);
+    b.expand(hi + e);
     return b;
 }
 

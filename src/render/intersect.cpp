@@ -12,7 +12,7 @@ namespace strahl {
 
 namespace {
 
-/// A BVH walk's visitor that hands each primitive of a leaf to `fn(index, shape)`, which
+/// A BVH walk's visitor that hands each primitive of a leaf to `fn(index, shape, slot)`, which
 /// returns false to stop.
 template <class Fn>
 struct LeafVisitor {
@@ -22,7 +22,8 @@ struct LeafVisitor {
 
     bool operator()(std::int32_t first, int count) {
         for (auto k = static_cast<size_t>(first); k < static_cast<size_t>(first + count); ++k)
-            if (!fn(bvh.order[k], bvh.shapes[k])) return go_on = false;
+            if (!fn(bvh.order[k], bvh.shapes[k], static_cast<std::int32_t>(k)))
+                return go_on = false;
         return true;
     }
 };
@@ -39,8 +40,10 @@ struct CandidateVisitor : LeafVisitor<Fn> {
     }
 };
 
-/// Calls `fn(index, shape)` for every primitive that may meet the ray within `range`: those in
-/// the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every primitive. With
+/// Calls `fn(index, shape, slot)` for every primitive that may meet the ray within `range`:
+/// those in the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every
+/// primitive. `slot` is where in the BVH's order the primitive came from (-1: not from its
+/// tree), for in_piece: a primitive in pieces comes once per piece the ray reaches. With
 /// `on_sphere`, a sphere the walk tested itself comes to `on_sphere(index, shape, t)` instead,
 /// only when the ray hits it, nearest at t inside `range` (as first_hit would say). Both return
 /// false to stop.
@@ -50,7 +53,7 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
     const auto& prims = scene.primitives;
     if (!bvh) {
         for (size_t i = 0; i < prims.size(); ++i)
-            if (!fn(static_cast<std::int32_t>(i), prims[i].shape)) return;
+            if (!fn(static_cast<std::int32_t>(i), prims[i].shape, -1)) return;
         return;
     }
     bool go_on;
@@ -65,7 +68,23 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
     }
     if (!go_on) return;
     for (std::int32_t i : bvh->unbounded)
-        if (!fn(i, prims[static_cast<size_t>(i)].shape)) return;
+        if (!fn(i, prims[static_cast<size_t>(i)].shape, -1)) return;
+}
+
+/// Whether the crossing at t of the primitive from `slot` (for_candidates) is that slot's to
+/// report: each crossing of a primitive in pieces belongs to one piece.
+bool slot_owns(const Bvh* bvh, std::int32_t slot, const Ray& ray, double t) {
+    return !bvh || slot < 0 || in_piece(*bvh, static_cast<size_t>(slot), ray, t);
+}
+
+/// Drops the crossings from `first` on that are not the slot's own (slot_owns).
+void keep_own(const Bvh* bvh, std::int32_t slot, const Ray& line, CrossingList& out, size_t first) {
+    if (!bvh || slot < 0 || bvh->pieces.empty() ||
+        bvh->pieces[static_cast<size_t>(slot)].count == 1)
+        return;
+    out.erase(std::remove_if(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                             [&](const Crossing& c) { return !slot_owns(bvh, slot, line, c.t); }),
+              out.end());
 }
 
 }  // namespace
@@ -74,8 +93,9 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
     std::optional<Hit> best;
     for_candidates<true>(
         scene, bvh, ray, range,
-        [&](std::int32_t i, const Shape& shape) {
+        [&](std::int32_t i, const Shape& shape, std::int32_t) {
             // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
+            // (A primitive in pieces may come again: its hit is no nearer the second time.)
             if (auto hit = first_hit(shape, ray, range)) {
                 range.hi = hit->t;
                 best = *hit;
@@ -101,8 +121,8 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         return 0.0;
     double passed = 1.0;
     CrossingList crossings_buffer;
-    // What a primitive the ray hits does to the light.
-    auto pass = [&](std::int32_t i, const Shape& shape) {
+    // What a primitive the ray hits does to the light (from `slot`: its crossings there only).
+    auto pass = [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
         const Material& m =
             scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
         if (m.transparency <= 0.0) {
@@ -113,15 +133,17 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         crossings_buffer.clear();
         crossings(shape, ray, crossings_buffer);
         for (const Crossing& c : crossings_buffer)
-            if (c.kind != CrossingKind::touch && range.surrounds(c.t)) passed *= m.transparency;
+            if (c.kind != CrossingKind::touch && range.surrounds(c.t) &&
+                slot_owns(bvh, slot, ray, c.t))
+                passed *= m.transparency;
         return true;
     };
     for_candidates<false>(
         scene, bvh, ray, range,
-        [&](std::int32_t i, const Shape& shape) {
-            return first_hit(shape, ray, range) ? pass(i, shape) : true;
+        [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
+            return first_hit(shape, ray, range) ? pass(i, shape, slot) : true;
         },
-        [&](std::int32_t i, const Shape& shape, double) { return pass(i, shape); });
+        [&](std::int32_t i, const Shape& shape, double) { return pass(i, shape, -1); });
     return passed;
 }
 
@@ -254,7 +276,11 @@ void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int cou
                 for (int r = 0; r < count; ++r)
                     if (mask >> r & 1u) crossings(shape, lines[r], *out[r]);
             }
-            for (int r = 0; r < count; ++r) tag(*out[r], before[r], prim);
+            for (int r = 0; r < count; ++r) {
+                if (!(mask >> r & 1u)) continue;
+                keep_own(bvh, static_cast<std::int32_t>(k), lines[r], *out[r], before[r]);
+                tag(*out[r], before[r], prim);
+            }
         }
     });
     for (int r = 0; r < count; ++r) {
@@ -270,9 +296,10 @@ void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int cou
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
     for_candidates<false>(scene, bvh, line, Range::universe(),
-                          [&](std::int32_t i, const Shape& shape) {
+                          [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
                               size_t first = out.size();
                               crossings(shape, line, out);
+                              keep_own(bvh, slot, line, out, first);
                               tag(out, first, i);
                               return true;
                           });
