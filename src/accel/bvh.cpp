@@ -257,7 +257,6 @@ void fill_sphere_lanes(Bvh& bvh) {
     for (size_t i = 0; i < bvh.octs.size(); ++i) {
         BvhOct& q = bvh.octs[i];
         OctSpheres& s = spheres[i];
-        s = {};
         for (int c = 0; c < q.slots; ++c) {
             if (q.count[c] != 1) continue;
             const auto* sphere = std::get_if<Sphere>(&bvh.shapes[static_cast<size_t>(q.index[c])]);
@@ -271,9 +270,10 @@ void fill_sphere_lanes(Bvh& bvh) {
     if (any) bvh.oct_spheres = std::move(spheres);
 }
 
-}  // namespace
-
-namespace {
+/// Where along a cylinder of height `height` piece k of n starts (k = n: where the last ends).
+double piece_start(double height, int k, int n) {
+    return height * k / n;
+}
 
 /// Into how many pieces a finite cylinder goes: one per six radii of length, at most four,
 /// and only if the pieces' boxes have much less area than the whole box (a cylinder along a
@@ -285,7 +285,8 @@ int cylinder_pieces(const Cylinder& c) {
     if (n == 1) return 1;
     double whole = surface_area(bounds(c)), split = 0.0;
     for (int k = 0; k < n; ++k)
-        split += surface_area(bounds_between(c, c.height * k / n, c.height * (k + 1) / n));
+        split += surface_area(
+            bounds_between(c, piece_start(c.height, k, n), piece_start(c.height, k + 1, n)));
     return split < kPieceAreaGain * whole ? n : 1;
 }
 
@@ -300,8 +301,9 @@ std::vector<Bounds> piece_boxes(const Shape& shape) {
     const double overlap = kPieceOverlapRel * c->height;
     std::vector<Bounds> boxes;
     for (int k = 0; k < n; ++k)
-        boxes.push_back(bounds_between(*c, std::max(0.0, c->height * k / n - overlap),
-                                       std::min(c->height, c->height * (k + 1) / n + overlap)));
+        boxes.push_back(
+            bounds_between(*c, std::max(0.0, piece_start(c->height, k, n) - overlap),
+                           std::min(c->height, piece_start(c->height, k + 1, n) + overlap)));
     return boxes;
 }
 
@@ -311,9 +313,9 @@ bool in_piece(const Bvh& bvh, size_t k, const Ray& ray, double t) {
     const BvhPiece piece = bvh.pieces[k];
     const double h = glm::dot(ray.origin + t * ray.dir - c.base, c.axis);
     // The first and last pieces reach past the ends, so that every height has its piece.
-    const double lo = piece.index == 0 ? -kInfinity : c.height * piece.index / piece.count;
-    const double hi =
-        piece.index + 1 == piece.count ? kInfinity : c.height * (piece.index + 1) / piece.count;
+    const int index = piece.index, count = piece.count;
+    const double lo = index == 0 ? -kInfinity : piece_start(c.height, index, count);
+    const double hi = index + 1 == count ? kInfinity : piece_start(c.height, index + 1, count);
     return lo <= h && h < hi;
 }
 

@@ -236,9 +236,10 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
     // The one-sphere leaves are tested in the oct's lanes when the visitor takes their hits.
     const OctSpheres* spheres = nullptr;
     V dir[3];
-    const double dd =
-        test.dir[0] * test.dir[0] + test.dir[1] * test.dir[1] + test.dir[2] * test.dir[2];
+    double dd = 0.0;
     if constexpr (TakesSphereHits<std::remove_reference_t<Visit>>) {
+        // |dir|² as glm::dot computes it, for the lanes' bits to be first_hit's.
+        dd = test.dir[0] * test.dir[0] + test.dir[1] * test.dir[1] + test.dir[2] * test.dir[2];
         if (!bvh.oct_spheres.empty() && dd > 0.0) spheres = bvh.oct_spheres.data();
         for (int a = 0; a < 3; ++a) dir[a] = zero + test.dir[a];
     }
@@ -390,6 +391,9 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                                               Visit&& visit) {
     constexpr int kLanes = static_cast<int>(sizeof(V) / sizeof(double));
     constexpr int kGroups = kWidth / kLanes;
+    constexpr SimdLevel kLevel = !kSimd        ? SimdLevel::portable
+                                 : kLanes == 8 ? SimdLevel::avx512
+                                               : SimdLevel::avx2;
     static_assert(kLanes * kGroups == kWidth && kWidth <= 16);
     V origin[kGroups][3], inv_dir[kGroups][3];
     M negative[kGroups][3];
@@ -432,17 +436,7 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                     clip_slab<kForward>(negative[g][a] ? t_box_hi : t_box_lo,
                                         negative[g][a] ? t_box_lo : t_box_hi, t_lo, t_far);
                 }
-                unsigned bits = 0;
-#ifdef STRAHL_PACKET_SIMD
-                if constexpr (kSimd) {
-                    bits = lane_bits<_CMP_LE_OQ>(t_lo, t_far);
-                } else
-#endif
-                {
-                    M in = t_lo <= t_far;
-                    for (int l = 0; l < kLanes; ++l) bits |= static_cast<unsigned>(in[l] & 1) << l;
-                }
-                m[c] |= bits << (g * kLanes);
+                m[c] |= compare_lanes<LaneCompare::less_equal, kLevel>(t_lo, t_far) << (g * kLanes);
                 __builtin_memcpy(enter[c] + g * kLanes, &t_lo, sizeof t_lo);
             }
         m[0] &= mask;
