@@ -1,13 +1,12 @@
 // render() gives the same bytes and the same ray counts for any thread count and on every run,
 // a region render is exactly the matching pixels of the full render, and a volume estimate
 // gives the same numbers, bit for bit, for 1, 2 and 7 threads and on every run.
-#include <atomic>
 #include <catch2/catch.hpp>
-#include <chrono>
+#include <cstdint>
 #include <cstring>
 #include <set>
-#include <thread>
 #include <tuple>
+#include <vector>
 
 #include "render/render.h"
 #include "scene/load.h"
@@ -109,30 +108,6 @@ TEST_CASE("determinism: any thread count gives the same image and counts", "[det
         CHECK(many.image.rgb == one.image.rgb);  // bit for bit
         CHECK(as_tuple(many.counts) == as_tuple(one.counts));
         CHECK_FALSE(many.cancelled);
-    }
-}
-
-TEST_CASE("determinism: a worker held back at the start changes nothing but the time",
-          "[determinism]") {
-    const Scene scene = test_scene();
-    const RenderResult one = render_with(scene, 1);
-    for (int threads : {1, 2, 3}) {
-        CAPTURE(threads);
-        std::atomic<int> calls{0};
-        RenderOptions options;
-        options.threads = threads;
-        // The last worker starts 30 ms late, as it does while the image library loads; the
-        // picture must not show it.
-        options.before_last_worker = [&] {
-            ++calls;
-            std::this_thread::sleep_for(std::chrono::milliseconds(30));
-        };
-        RenderResult held = render(scene, options);
-        // Called once, on the last of several workers; a lone worker is never held.
-        CHECK(calls == (threads > 1 ? 1 : 0));
-        CHECK((held.held_seconds >= 0.03) == (threads > 1));
-        CHECK(held.image.rgb == one.image.rgb);
-        CHECK(as_tuple(held.counts) == as_tuple(one.counts));
     }
 }
 

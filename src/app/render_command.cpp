@@ -89,12 +89,6 @@ int run_render(const RenderArgs& args) {
     check_fits_in_memory(image_bytes(out_w, out_h), fmt::format("a {}x{} image", out_w, out_h),
                          "lower --width and --height, or render it in pieces with --region");
 
-    // With every core rendering, a third thread loading the library would time-share with the
-    // render until well after it, and then finish alone on one core. Letting the load have a
-    // core to itself ends it early and keeps both cores busy: 10-14 % less wall time for the
-    // SPD benchmarks, though their trace time grows by as much.
-    if (worker_count(args.threads) >= worker_count(0))
-        options.before_last_worker = [] { wait_for_image_module(&interrupted()); };
     ProgressBar bar("rendering", !args.quiet && ProgressBar::stderr_is_terminal());
     options.on_progress = [&](double f) { bar.update(f); };
     InterruptGuard guard;
@@ -142,11 +136,6 @@ int run_render(const RenderArgs& args) {
             "time\n  load        {:>10.3f} s\n  build       {:>10.3f} s\n"
             "  render      {:>10.3f} s\n  write       {:>10.3f} s\n",
             load_seconds, result.build_seconds, result.seconds, write_seconds);
-        if (result.held_seconds > 0.0)
-            fmt::print(
-                "  (one of the {} render threads waited {:.3f} s for the image library to "
-                "load, leaving it a core)\n",
-                result.threads, result.held_seconds);
         fmt::print("scene\n  primitives  {:>14}\n  lights      {:>14}\n  materials   {:>14}\n",
                    scene.primitives.size(), scene.lights.size(), scene.materials.size() - 1);
     }

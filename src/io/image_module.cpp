@@ -2,13 +2,17 @@
 #include "io/image_module.h"
 
 #include <dlfcn.h>
+#include <malloc.h>
+#include <pthread.h>
+#include <sched.h>
+#include <sys/mman.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
-#include <mutex>
+#include <mutex>  // std::call_once
 #include <thread>
 
 #include "core/diag.h"
@@ -26,8 +30,6 @@ struct Loader {
     std::thread thread;
     std::atomic<bool> started_loading{false};
     std::atomic<bool> finished{false};
-    std::mutex mutex;  ///< with `done`, for wait_for_image_module
-    std::condition_variable done;
     void* handle = nullptr;
     std::string error;
 
@@ -49,9 +51,50 @@ std::string module_path() {
     return (exe.parent_path() / kModuleName).string();
 }
 
+/// The render comes first: the load runs only on cores the render leaves idle (while the scene
+/// is read and its tree built, on the cores a render with fewer threads leaves free, at the
+/// render's ragged end, and after it). The render's own time is then the render's alone, and a
+/// render on every core is not slowed by a third of the machine's time going to the load
+/// (docs/performance.md, session 8). A thread that waits for a lock the loader holds frees its
+/// core, and the loader runs there. Linux specific; where it is refused, the load runs as any
+/// thread does.
+void run_only_on_idle_cores() {
+    sched_param param{};
+    param.sched_priority = 0;  // the only priority SCHED_IDLE takes
+    pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
+}
+
+/// The libraries' static constructors fill ~30 MiB of the loading thread's malloc arena (most of
+/// it OpenImageIO's ustring table and GDCM's DICOM dictionaries). In 4 KiB pages that is ~7,000
+/// page faults, a fifth of the load on a virtual machine, where each costs ~9 us. So the arena is
+/// grown by that much at once and the kernel asked for transparent huge pages there: the same
+/// memory then comes in ~15 faults of 2 MiB (docs/performance.md, session 8). glibc and Linux
+/// specific; where either declines, the load is as before.
+void grow_arena_in_huge_pages() {
+    constexpr std::size_t kHugePage = std::size_t{2} << 20;
+    // glibc accepts an mmap threshold of at most 32 MiB; the block must stay under it to be
+    // carved from the arena rather than mapped on its own.
+    constexpr int kThreshold = 32 << 20;
+    constexpr std::size_t kGrowth = std::size_t{31} << 20;
+    constexpr int kDefaultThreshold = 128 << 10;  // glibc's own starting value
+    if (mallopt(M_MMAP_THRESHOLD, kThreshold) != 1) return;
+    if (void* block = std::malloc(kGrowth)) {
+        const auto start = reinterpret_cast<std::uintptr_t>(block);
+        const std::uintptr_t first = (start + kHugePage - 1) & ~(kHugePage - 1);
+        const std::uintptr_t last = (start + kGrowth) & ~(kHugePage - 1);
+        // The advice stays with the arena's mapping after the block is freed and trimmed.
+        if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+        std::free(block);
+    }
+    // Large blocks are mapped on their own again (glibc no longer adapts the threshold).
+    mallopt(M_MMAP_THRESHOLD, kDefaultThreshold);
+}
+
 void load() {
     Loader& l = loader();
     std::string path = module_path();
+    run_only_on_idle_cores();
+    grow_arena_in_huge_pages();
     // RTLD_LAZY: functions are bound on first call, so only the few the write uses are ever
     // looked up (a fifth less start-up than binding all of them now).
     l.handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
@@ -59,9 +102,7 @@ void load() {
         const char* why = dlerror();
         l.error = "cannot load the image module '" + path + "': " + (why ? why : "unknown error");
     }
-    std::lock_guard lock(l.mutex);
     l.finished = true;
-    l.done.notify_all();
 }
 
 }  // namespace
@@ -81,15 +122,6 @@ bool image_module_started() {
 bool image_module_loading() {
     Loader& l = loader();
     return l.started_loading && !l.finished;
-}
-
-void wait_for_image_module(const std::atomic<bool>* cancel) {
-    Loader& l = loader();
-    if (!l.started_loading) return;
-    std::unique_lock lock(l.mutex);
-    // The flag has no way to wake the wait, so it is looked at every few milliseconds.
-    while (!l.done.wait_for(lock, std::chrono::milliseconds(5), [&] { return l.finished.load(); }))
-        if (cancel && cancel->load()) return;
 }
 
 void write_image_via_module(const std::string& path, const Image& image) {

@@ -1,9 +1,8 @@
 // The executable's way to OpenImageIO: its ~270 shared libraries take 0.2-0.4 s to load, so
 // strahl loads the image module (libstrahl-io.so, beside the executable) on a background thread
-// while it parses and renders, and only waits for it when the image is written.
+// that runs on the cores the render leaves idle, and only waits for it when the image is written.
 #pragma once
 
-#include <atomic>
 #include <string>
 
 #include "render/image.h"
@@ -20,10 +19,6 @@ bool image_module_started();
 
 /// Whether the module is still loading.
 bool image_module_loading();
-
-/// Returns once the module has finished loading (or failed to), at once if it never started,
-/// or soon after `cancel` (if given) turns true. Any thread may wait.
-void wait_for_image_module(const std::atomic<bool>* cancel = nullptr);
 
 /// Writes the image through the module (see write_image() in io/image_io.h for what it does),
 /// waiting for the module first. Throws RuntimeFailure if it cannot be loaded or the write

@@ -118,12 +118,6 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     };
     auto worker = [&](int id) {
         try {
-            if (id == threads - 1 && threads > 1 && options.before_last_worker) {
-                auto held = std::chrono::steady_clock::now();
-                options.before_last_worker();
-                result.held_seconds =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - held).count();
-            }
             render_tiles(static_cast<size_t>(id));
         } catch (...) {
             failed = true;

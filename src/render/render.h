@@ -27,10 +27,6 @@ struct RenderOptions {
     Region region;
     /// Called on the calling thread about ten times a second with the fraction done.
     std::function<void(double)> on_progress;
-    /// If set, the last worker calls it before it takes its first tile: the command line waits
-    /// there for the image library to load, so that on a machine with no core to spare the
-    /// load has one to itself rather than a third of two (docs/performance.md, session 5).
-    std::function<void()> before_last_worker;
     /// When set to true by another thread (Ctrl-C), workers stop after their current tile.
     const std::atomic<bool>* cancel = nullptr;
 };
@@ -40,7 +36,6 @@ struct RenderResult {
     RayCounts counts;
     double build_seconds = 0.0;  ///< building the BVH (SPD reports preprocessing apart)
     double seconds = 0.0;        ///< wall time of the pixel loop
-    double held_seconds = 0.0;   ///< how long the last worker waited in before_last_worker
     int threads = 1;
     bool cancelled = false;
 };
