@@ -3,9 +3,8 @@
 
 #include <dlfcn.h>
 #include <malloc.h>
-#include <pthread.h>
-#include <sched.h>
 #include <sys/mman.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -51,17 +50,20 @@ std::string module_path() {
     return (exe.parent_path() / kModuleName).string();
 }
 
-/// The render comes first: the load runs only on cores the render leaves idle (while the scene
-/// is read and its tree built, on the cores a render with fewer threads leaves free, at the
-/// render's ragged end, and after it). The render's own time is then the render's alone, and a
-/// render on every core is not slowed by a third of the machine's time going to the load
-/// (docs/performance.md, session 8). A thread that waits for a lock the loader holds frees its
-/// core, and the loader runs there. Linux specific; where it is refused, the load runs as any
+/// How much the load yields to the render. On a machine whose every core renders, the load
+/// either takes time from the render (the render's own time grows) or waits for it (the whole
+/// process grows): at nice 0 it takes half a core for as long as it lasts, idle-only it
+/// follows the render. Nice +3 halves its scheduling weight against a render thread's, so it
+/// takes a third of one core: the setting that came closest to meeting the SPD benchmark's
+/// targets for both at once (docs/performance.md, session 8, has the curve). Where a core is
+/// free (fewer render threads, the scene being read, the render's ragged end, after it) the
+/// load runs at full speed whatever its weight.
+constexpr int kLoadNice = 3;
+
+/// Linux specific (a thread's own nice value); where it is refused, the load runs as any
 /// thread does.
-void run_only_on_idle_cores() {
-    sched_param param{};
-    param.sched_priority = 0;  // the only priority SCHED_IDLE takes
-    pthread_setschedparam(pthread_self(), SCHED_IDLE, &param);
+void yield_to_the_render() {
+    setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kLoadNice);
 }
 
 /// The libraries' static constructors fill ~30 MiB of the loading thread's malloc arena (most of
@@ -93,7 +95,7 @@ void grow_arena_in_huge_pages() {
 void load() {
     Loader& l = loader();
     std::string path = module_path();
-    run_only_on_idle_cores();
+    yield_to_the_render();
     grow_arena_in_huge_pages();
     // RTLD_LAZY: functions are bound on first call, so only the few the write uses are ever
     // looked up (a fifth less start-up than binding all of them now).

@@ -67,8 +67,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     std::atomic<bool> failed{false};
 
     auto render_tiles = [&](size_t id) {
-        std::vector<std::int32_t> occluders(
-            scene.lights.size() * static_cast<size_t>(settings.max_depth + 1), -1);
+        std::vector<std::int32_t> occluders(kShadowCacheEntries, -1);
         // Counted here and handed over at the end: every ray counts, and the threads' counters
         // side by side in `counts` would share a cache line and slow each other down.
         RayCounts local;

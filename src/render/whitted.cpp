@@ -55,15 +55,17 @@ Color light_share(const Light& light, const Material& m, const Color& base, cons
     return passed * light.radiance() * local;
 }
 
-/// The shadow cache entry for light `li` at `depth`, if the context keeps one.
-std::int32_t* occluder_slot(const TraceContext& ctx, int depth, size_t li) {
-    return ctx.occluders ? ctx.occluders + static_cast<size_t>(depth) * ctx.scene.lights.size() + li
-                         : nullptr;
+/// The shadow cache entry for shadow rays from primitive `prim` toward light `li`, if the
+/// context keeps a cache.
+std::int32_t* occluder_slot(const TraceContext& ctx, std::int32_t prim, size_t li) {
+    if (!ctx.occluders) return nullptr;
+    const size_t pair = static_cast<size_t>(prim) * ctx.scene.lights.size() + li;
+    return ctx.occluders + pair % kShadowCacheEntries;
 }
 
 /// Direct light from every light source, with a shadow ray each.
 Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Material& m,
-                   const Color& base, const Vec3& to_eye, int depth, ShadingRecord* record) {
+                   const Color& base, const Vec3& to_eye, ShadingRecord* record) {
     Color sum{0.0};
     const auto& lights = ctx.scene.lights;
     for (size_t li = 0; li < lights.size(); ++li) {
@@ -77,8 +79,8 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
         }
         if (!s.cast) continue;
         ++ctx.counts.shadow;
-        double passed =
-            shadow_transmission(ctx.scene, ctx.bvh, s.ray, s.range, occluder_slot(ctx, depth, li));
+        double passed = shadow_transmission(ctx.scene, ctx.bvh, s.ray, s.range,
+                                            occluder_slot(ctx, sp.prim, li));
         if (shadow_record) {
             shadow_record->cast = true;
             shadow_record->ray = s.ray;
@@ -183,7 +185,7 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
         record->material = s.sp.material;
         record->ambient = scene.ambient * s.m->ambient * s.base;
     }
-    Color direct = direct_light(ctx, s.sp, *s.m, s.base, s.to_eye, depth, record);
+    Color direct = direct_light(ctx, s.sp, *s.m, s.base, s.to_eye, record);
     return finish_shading(ctx, s, direct, depth, weight, record);
 }
 
@@ -216,7 +218,7 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
             ++ctx.counts.shadow;
             shadow[n] = setup[r].ray;
             range[n] = setup[r].range;
-            occluder[n] = occluder_slot(ctx, depth, li);
+            occluder[n] = occluder_slot(ctx, shading[r].sp.prim, li);
             lane_of[n++] = r;
         }
         if (n == 0) continue;

@@ -3,6 +3,7 @@
 // out for students in docs/rendering.md.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "accel/bvh.h"
@@ -13,15 +14,21 @@
 
 namespace strahl {
 
+/// Entries of a thread's shadow cache (TraceContext::occluders): 64 KiB, whatever the scene.
+inline constexpr std::size_t kShadowCacheEntries = std::size_t{1} << 14;
+
 /// One thread's view of a render. `occluders` is the shadow cache (Haines and Greenberg's
-/// light buffer in its simplest form): for each light and depth, the opaque primitive that last
-/// blocked a shadow ray, tried before the BVH walk. Neighbouring rays are mostly blocked by the
-/// same object; an opaque blocker gives 0 whichever one is found, so the image does not change.
+/// light buffer in its simplest form): for each light and each primitive a shadow ray leaves,
+/// the opaque primitive that last blocked such a ray, tried before the BVH walk. Rays leaving
+/// the same object toward the same light are mostly blocked by the same neighbour (a fifth
+/// fewer walks than one entry per light and depth on SPD balls and rings). The pairs share
+/// kShadowCacheEntries slots, so a large scene's pairs overwrite each other; an opaque blocker
+/// gives 0 whichever one is found, so the image does not change.
 struct TraceContext {
     const Scene& scene;
     RayCounts& counts;
     const Bvh* bvh = nullptr;  ///< the scene's BVH; null: plain loops over the primitives
-    /// lights × (max depth + 1) entries, -1 = none yet; null: no cache
+    /// kShadowCacheEntries entries, -1 = none yet; null: no cache
     std::int32_t* occluders = nullptr;
 };
 
