@@ -33,10 +33,20 @@ bool runs_parallel(double component, const Vec3& dir) {
     return std::abs(component) <= kParallelRel * glm::length(dir);
 }
 
-/// The chord of the infinite cylinder; false if the line misses it.
+/// Whether the line surely passes farther than the radius from the axis: the cheap test most
+/// lines fail, tried before the frame is built. The line's distance from the axis is
+/// |o·n| / |n| with o = origin - base and n = dir × axis, which is passes_clear's
+/// |o_perp × d_perp| / |d_perp| in fewer operations, compared with the same margin. A line along
+/// the axis (n = 0) is never rejected.
+bool passes_clear_of_axis(const Cylinder& c, const Ray& ray) {
+    Vec3 n = glm::cross(ray.dir, c.axis);
+    double s = glm::dot(ray.origin - c.base, n);
+    return s * s > (1.0 + kQuickMissRel) * (c.radius * c.radius) * glm::dot(n, n);
+}
+
+/// The chord of the infinite cylinder; false if the line misses it. Callers have tried
+/// passes_clear_of_axis first.
 bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& out) {
-    // First the cheap test most lines fail (a line along the axis, d_perp = 0, never does).
-    if (passes_clear(f.o_perp, f.d_perp, glm::dot(f.d_perp, f.d_perp), c.radius)) return false;
     if (runs_parallel(glm::length(f.d_perp), ray.dir)) {
         // Along the axis: inside for ever or never.
         if (glm::dot(f.o_perp, f.o_perp) >= c.radius * c.radius) return false;
@@ -51,6 +61,7 @@ bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& ou
 
 /// The chord of the closed, capped cylinder: the side chord clipped to the slab between caps.
 bool capped_chord(const Cylinder& c, const Ray& ray, Chord& out) {
+    if (passes_clear_of_axis(c, ray)) return false;
     AxisFrame f = axis_frame(c, ray);
     Chord side;
     if (!side_chord(c, f, ray, side)) return false;
@@ -99,6 +110,7 @@ std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range) {
         if (!capped_chord(c, ray, chord)) return std::nullopt;
         return chord_hit(chord, range);
     }
+    if (passes_clear_of_axis(c, ray)) return std::nullopt;
     AxisFrame f = axis_frame(c, ray);
     if (!side_chord(c, f, ray, chord) || chord.touch) return std::nullopt;
     bool bounded = c.kind == CylinderKind::open;
@@ -115,6 +127,7 @@ void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
         if (capped_chord(c, line, chord)) append_chord(chord, out);
         return;
     }
+    if (passes_clear_of_axis(c, line)) return;
     AxisFrame f = axis_frame(c, line);
     if (!side_chord(c, f, line, chord)) return;
     bool bounded = c.kind == CylinderKind::open;

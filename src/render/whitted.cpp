@@ -203,14 +203,16 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
     std::fill(direct, direct + kRayPacket, Color{0.0});
     for (int r = 0; r < count; ++r)
         if (hits[r]) shading[r] = begin_shading(scene, rays[r], *hits[r]);
-    // Light by light, the shadow rays of the packet's hits walk together.
+    // Light by light, the shadow rays of the packet's hits walk together. (The arrays are
+    // made once, not zeroed again for each light: each light writes the entries it reads.)
+    ShadowSetup setup[kRayPacket];
+    Ray shadow[kRayPacket];
+    Range range[kRayPacket];
+    std::int32_t* occluder[kRayPacket];
+    int lane_of[kRayPacket];
     for (size_t li = 0; li < scene.lights.size(); ++li) {
         const Light& light = scene.lights[li];
-        ShadowSetup setup[kRayPacket];
-        Ray shadow[kRayPacket];
-        Range range[kRayPacket];
-        std::int32_t* occluder[kRayPacket];
-        int lane_of[kRayPacket], n = 0;
+        int n = 0;
         for (int r = 0; r < count; ++r) {
             if (!hits[r]) continue;
             setup[r] = shadow_setup(light, shading[r].sp);
