@@ -42,12 +42,15 @@ bool inside(const std::vector<Vec2>& poly, const Vec2& q) {
     return in;
 }
 
+/// Where the line meets the polygon's plane, if it is not parallel to it.
 std::optional<double> plane_t(const Polygon& poly, const Ray& ray) {
     double dn = glm::dot(ray.dir, poly.normal);
     if (std::abs(dn) <= kParallelRel * glm::length(ray.dir)) return std::nullopt;
-    double t = glm::dot(poly.vertices[0] - ray.origin, poly.normal) / dn;
-    if (!inside(poly.projected, drop(ray.at(t), poly.drop_axis))) return std::nullopt;
-    return t;
+    return glm::dot(poly.vertices[0] - ray.origin, poly.normal) / dn;
+}
+
+bool inside_at(const Polygon& poly, const Ray& ray, double t) {
+    return inside(poly.projected, drop(ray.at(t), poly.drop_axis));
 }
 
 }  // namespace
@@ -67,14 +70,15 @@ Polygon make_polygon(std::vector<Vec3> vertices) {
 }
 
 std::optional<Hit> first_hit(const Polygon& poly, const Ray& ray, Range range) {
+    // The range first: a nearest-hit ray has often found something nearer than the plane.
     auto t = plane_t(poly, ray);
-    if (!t || !range.surrounds(*t)) return std::nullopt;
+    if (!t || !range.surrounds(*t) || !inside_at(poly, ray, *t)) return std::nullopt;
     return Hit{*t, -1, Part::surface};
 }
 
 void crossings(const Polygon& poly, const Ray& line, CrossingList& out) {
     auto t = plane_t(poly, line);
-    if (!t) return;
+    if (!t || !inside_at(poly, line, *t)) return;
     bool entering = glm::dot(line.dir, poly.normal) < 0.0;
     out.push_back({*t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
 }
