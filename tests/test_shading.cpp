@@ -1,8 +1,13 @@
 // Whitted shading through trace() on tiny scenes built in code: ambient, Lambert, shadows
-// (opaque and transparent), mirrors, glass with Fresnel, the depth limit and Phong highlights.
+// (opaque and transparent), mirrors, glass with Fresnel, the depth limit and Phong highlights;
+// and trace_rays() with the shadow cache against trace() alone.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
+#include "accel/bvh.h"
+#include "render/intersect.h"
 #include "render/whitted.h"
 #include "scene_building.h"
 
@@ -277,4 +282,56 @@ TEST_CASE("shading: the Phong highlight peaks in the mirror direction", "[shadin
         CHECK_THAT(look_at_floor(p).g,
                    WithinAbs(0.7 * 2.0 * std::pow(glm::dot(r, v), 32.0), kExact));
     }
+}
+
+TEST_CASE("shading: packets and the shadow cache give trace()'s colours, to the bit", "[shading]") {
+    // 4,900 opaque balls over a floor, every fifth a mirror, under four lights: 19,600
+    // (primitive, light) pairs, more than the cache's entries, so pairs share entries.
+    Scene s = empty_scene();
+    s.ambient = Color{0.1};
+    Material dull = matte(Color{0.7, 0.5, 0.3}, 0.8);
+    Material mirror = dull;
+    mirror.reflect = 0.6;
+    const int m_dull = add_material(s, dull);
+    const int m_mirror = add_material(s, mirror);
+    add_shape(s, kFloor, m_dull);
+    for (int i = 0; i < 70; ++i)
+        for (int k = 0; k < 70; ++k)
+            add_shape(s, Sphere{Vec3{i - 35.0, 0.45 + 0.3 * ((i * k) % 3), k - 35.0}, 0.45},
+                      (i + k) % 5 == 0 ? m_mirror : m_dull);
+    add_point_light(s, Vec3{-20.0, 15.0, -10.0}, 0.5);
+    add_point_light(s, Vec3{25.0, 8.0, 5.0}, 0.4);
+    add_point_light(s, Vec3{0.0, 30.0, 30.0}, 0.3);
+    add_point_light(s, Vec3{5.0, 2.0, -40.0}, 0.3);
+    REQUIRE(s.primitives.size() * s.lights.size() > kShadowCacheEntries);
+    const Bvh bvh = build_bvh(s.primitives);
+
+    RayCounts one_counts, packet_counts;
+    TraceContext alone{s, one_counts, &bvh};  // no cache
+    std::vector<std::int32_t> cache(kShadowCacheEntries, -1);
+    TraceContext packed{s, packet_counts, &bvh, cache.data()};
+    const Vec3 eye{0.0, 12.0, -45.0};
+    int shadowed = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x0 = 0; x0 < 64; x0 += kRayPacket) {
+            Ray rays[kRayPacket];
+            double weights[kRayPacket];
+            for (int r = 0; r < kRayPacket; ++r) {
+                const Vec3 target{(x0 + r) - 32.0, 0.0, y * 1.5 - 30.0};
+                rays[r] = Ray{eye, target - eye};
+                weights[r] = 1.0;
+            }
+            Color out[kRayPacket];
+            trace_rays(packed, rays, kRayPacket, 1, weights, out);
+            for (int r = 0; r < kRayPacket; ++r) {
+                const Color want = trace(alone, rays[r], 1, 1.0);
+                CAPTURE(x0 + r, y);
+                CHECK(out[r] == want);
+                shadowed += want.x < 0.2 ? 1 : 0;
+            }
+        }
+    CHECK(packet_counts.shadow == one_counts.shadow);
+    CHECK(packet_counts.reflection == one_counts.reflection);
+    CHECK(packet_counts.reflection > 0);
+    CHECK(shadowed > 100);  // the cache had blockers to remember
 }

@@ -1,6 +1,6 @@
 // The executable's way to OpenImageIO: its ~270 shared libraries take 0.2-0.4 s to load, so
-// strahl loads the image module (libstrahl-io.so, beside the executable) on a background thread
-// that runs on the cores the render leaves idle, and only waits for it when the image is written.
+// strahl loads the image module (libstrahl-io.so, beside the executable) on a background thread,
+// at a lower priority than the render, and only waits for it when the image is written.
 #pragma once
 
 #include <string>
