@@ -44,9 +44,10 @@ bool passes_clear_of_axis(const Cylinder& c, const Ray& ray) {
     return s * s > (1.0 + kQuickMissRel) * (c.radius * c.radius) * glm::dot(n, n);
 }
 
-/// The chord of the infinite cylinder; false if the line misses it. Callers have tried
-/// passes_clear_of_axis first.
-bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& out) {
+/// The chord of the infinite cylinder, and the line's frame `f`; false if the line misses it.
+bool side_chord(const Cylinder& c, const Ray& ray, AxisFrame& f, Chord& out) {
+    if (passes_clear_of_axis(c, ray)) return false;
+    f = axis_frame(c, ray);
     if (runs_parallel(glm::length(f.d_perp), ray.dir)) {
         // Along the axis: inside for ever or never.
         if (glm::dot(f.o_perp, f.o_perp) >= c.radius * c.radius) return false;
@@ -61,10 +62,9 @@ bool side_chord(const Cylinder& c, const AxisFrame& f, const Ray& ray, Chord& ou
 
 /// The chord of the closed, capped cylinder: the side chord clipped to the slab between caps.
 bool capped_chord(const Cylinder& c, const Ray& ray, Chord& out) {
-    if (passes_clear_of_axis(c, ray)) return false;
-    AxisFrame f = axis_frame(c, ray);
+    AxisFrame f;
     Chord side;
-    if (!side_chord(c, f, ray, side)) return false;
+    if (!side_chord(c, ray, f, side)) return false;
     Chord slab;
     if (runs_parallel(f.dh, ray.dir)) {
         if (f.h0 < 0.0 || f.h0 > c.height) return false;
@@ -110,9 +110,8 @@ std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range) {
         if (!capped_chord(c, ray, chord)) return std::nullopt;
         return chord_hit(chord, range);
     }
-    if (passes_clear_of_axis(c, ray)) return std::nullopt;
-    AxisFrame f = axis_frame(c, ray);
-    if (!side_chord(c, f, ray, chord) || chord.touch) return std::nullopt;
+    AxisFrame f;
+    if (!side_chord(c, ray, f, chord) || chord.touch) return std::nullopt;
     bool bounded = c.kind == CylinderKind::open;
     for (double t : {chord.t_in, chord.t_out}) {
         if (range.surrounds(t) && (!bounded || within_height(c, f, t)))
@@ -127,9 +126,8 @@ void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
         if (capped_chord(c, line, chord)) append_chord(chord, out);
         return;
     }
-    if (passes_clear_of_axis(c, line)) return;
-    AxisFrame f = axis_frame(c, line);
-    if (!side_chord(c, f, line, chord)) return;
+    AxisFrame f;
+    if (!side_chord(c, line, f, chord)) return;
     bool bounded = c.kind == CylinderKind::open;
     if (chord.touch) {
         if (!bounded || within_height(c, f, chord.t_in))
