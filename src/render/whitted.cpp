@@ -13,17 +13,19 @@ namespace strahl {
 
 namespace {
 
-/// The shadow ray toward one light from a shading point, if the surface faces the light (SPD's
-/// rule: no shadow ray otherwise, and no direct light whatever lies between).
+/// What a shading point needs of one light (SPD's rule: no shadow ray when the surface faces
+/// away from it, and no direct light whatever lies between).
 struct ShadowSetup {
     Vec3 l{0.0};  ///< unit direction to the light
     double n_dot_l = 0.0;
     bool cast = false;
-    Ray ray;
-    Range range;  ///< for point lights up to just short of the light (ray.dir reaches it at 1)
 };
 
-ShadowSetup shadow_setup(const Light& light, const SurfacePoint& sp) {
+/// The setup for `light` at `sp`; when it casts a shadow ray, the ray and its range (for point
+/// lights up to just short of the light: ray.dir reaches it at 1) go to `ray` and `range`,
+/// written in place: the packet path's arrays are read right after, and a copy of a struct
+/// written field by field stalls the loads that read it whole.
+ShadowSetup shadow_setup(const Light& light, const SurfacePoint& sp, Ray& ray, Range& range) {
     ShadowSetup s;
     Vec3 to_light;
     double reach;
@@ -39,8 +41,8 @@ ShadowSetup shadow_setup(const Light& light, const SurfacePoint& sp) {
     if (s.n_dot_l <= 0.0) return s;
     Vec3 origin = offset_origin(sp.point, sp.facing, s.l);
     s.cast = true;
-    s.ray = Ray{origin, light.kind == LightKind::point ? light.position - origin : s.l};
-    s.range = Range{0.0, reach};
+    ray = Ray{origin, light.kind == LightKind::point ? light.position - origin : s.l};
+    range = Range{0.0, reach};
     return s;
 }
 
@@ -70,7 +72,9 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
     const auto& lights = ctx.scene.lights;
     for (size_t li = 0; li < lights.size(); ++li) {
         const Light& light = lights[li];
-        const ShadowSetup s = shadow_setup(light, sp);
+        Ray ray;
+        Range range;
+        const ShadowSetup s = shadow_setup(light, sp, ray, range);
         ShadowRecord* shadow_record = nullptr;
         if (record) {
             shadow_record = &record->shadows.emplace_back();
@@ -79,11 +83,11 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
         }
         if (!s.cast) continue;
         ++ctx.counts.shadow;
-        double passed = shadow_transmission(ctx.scene, ctx.bvh, s.ray, s.range,
-                                            occluder_slot(ctx, sp.prim, li));
+        double passed =
+            shadow_transmission(ctx.scene, ctx.bvh, ray, range, occluder_slot(ctx, sp.prim, li));
         if (shadow_record) {
             shadow_record->cast = true;
-            shadow_record->ray = s.ray;
+            shadow_record->ray = ray;
             shadow_record->transmission = passed;
         }
         if (passed <= 0.0) continue;
@@ -215,11 +219,9 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
         int n = 0;
         for (int r = 0; r < count; ++r) {
             if (!hits[r]) continue;
-            setup[r] = shadow_setup(light, shading[r].sp);
+            setup[r] = shadow_setup(light, shading[r].sp, shadow[n], range[n]);
             if (!setup[r].cast) continue;
             ++ctx.counts.shadow;
-            shadow[n] = setup[r].ray;
-            range[n] = setup[r].range;
             occluder[n] = occluder_slot(ctx, shading[r].sp.prim, li);
             lane_of[n++] = r;
         }
