@@ -931,6 +931,7 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
         Ray shadow[kRayPacket];
         Range ranges[kRayPacket];
         std::int32_t* occluders[kRayPacket];
+        std::int32_t leaving[kRayPacket];
         for (int r = 0; r < n; ++r) {
             auto ref = closest_hit(scene, &bvh, rays[r], Range::forward());
             bool same_hit =
@@ -945,11 +946,15 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
             shadow[r] = rays[r];
             ranges[r] = Range{0.0, ref && bundle % 3 != 0 ? 0.5 * ref->t : kInfinity};
             occluders[r] = bundle % 5 == 0 ? nullptr : &cache[r];
+            // Some rays skip a primitive they would meet (what the shader does with the one a
+            // ray leaves): the packet must skip it too.
+            leaving[r] = ref && bundle % 4 == 1 ? ref->prim : -1;
         }
         double passed[kRayPacket];
-        shadow_transmissions(scene, bvh, shadow, ranges, n, occluders, passed);
+        shadow_transmissions(scene, bvh, shadow, ranges, n, occluders, leaving, passed);
         for (int r = 0; r < n; ++r) {
-            double alone = shadow_transmission(scene, &bvh, shadow[r], ranges[r]);
+            double alone =
+                shadow_transmission(scene, &bvh, shadow[r], ranges[r], nullptr, leaving[r]);
             if (alone != passed[r] && first_failure.empty())
                 first_failure = "shadow_transmissions differs: " + describe(shadow[r]);
             differ += alone == passed[r] ? 0 : 1;

@@ -605,6 +605,7 @@ Expected expected_next(const Cone& c, const Vec3& p, Part part, const Vec3& n, c
 struct Tally {
     int samples = 0, judged = 0, inward = 0, from_caps = 0;
     int misses = 0, rehits = 0, wrong = 0, scene_mismatch = 0;
+    int skippable = 0, skipped_hit = 0;  // the shader's skip of the surface left (left_behind)
     std::string first_failure;
 
     void fail(int& counter, std::uint64_t index, const std::string& what) {
@@ -690,6 +691,10 @@ Tally run_case(bool capped, int scale_index, bool far) {
             agree = sp.point == point && sp.normal == normal &&
                     scene_next.has_value() == next.has_value() &&
                     (!next || (scene_next->t == next->t && scene_next->part == next->part));
+            if (glm::dot(d, sp.facing) > 0.0 && left_behind(scene, sp) == 0) {
+                ++tally.skippable;
+                if (next) tally.fail(tally.skipped_hit, index, "left_behind skips a hit");
+            }
         }
         if (!agree) tally.fail(tally.scene_mismatch, index, "closest_hit differs from first_hit");
 
@@ -725,6 +730,8 @@ void check_cones(bool capped) {
             CHECK(t.rehits == 0);
             CHECK(t.wrong == 0);
             CHECK(t.scene_mismatch == 0);
+            CHECK(t.skipped_hit == 0);
+            CHECK(t.skippable >= kRaysPerCase / 5);
             // Guard the test itself: almost every ray judged, close to half of them inwards.
             CHECK(t.judged >= kRaysPerCase * 85 / 100);
             CHECK(t.inward >= kRaysPerCase * 4 / 10);

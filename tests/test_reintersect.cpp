@@ -320,6 +320,8 @@ struct Tally {
     int rehits = 0;  // hits nearer than kMinTravel·size: the surface found itself again
     int wrong = 0;   // a far side missed, a hit where none should be, wrong distance or face
     int scene_mismatch = 0;  // closest_hit on a one-primitive scene disagrees with first_hit
+    int skippable = 0;       // rays whose surface the shader's queries skip (left_behind)
+    int skipped_hit = 0;     // ... though the surface has a hit to give
     std::string first_failure;
 
     void fail(int& counter, std::uint64_t index, const std::string& what) {
@@ -404,6 +406,12 @@ Tally run_case(Kind kind, int scale_index, bool far) {
             agree = sp.point == point && sp.normal == normal &&
                     scene_next.has_value() == next.has_value() &&
                     (!next || (scene_next->t == next->t && scene_next->part == next->part));
+            // Shadow and reflected rays leave on the facing side; where the shader skips the
+            // surface they leave, it must have had no hit to give.
+            if (glm::dot(d, sp.facing) > 0.0 && left_behind(scene, sp) == 0) {
+                ++tally.skippable;
+                if (next) tally.fail(tally.skipped_hit, index, "left_behind skips a hit");
+            }
         }
         if (!agree) tally.fail(tally.scene_mismatch, index, "closest_hit differs from first_hit");
 
@@ -439,6 +447,14 @@ void check_kind(Kind kind) {
             CHECK(t.rehits == 0);
             CHECK(t.wrong == 0);
             CHECK(t.scene_mismatch == 0);
+            CHECK(t.skipped_hit == 0);
+            // Flat surfaces and the outsides of convex solids are skipped, nothing else.
+            const bool skipped =
+                kind != Kind::torus && kind != Kind::ellipsoid && kind != Kind::lens;
+            if (skipped)
+                CHECK(t.skippable >= kRaysPerCase / 5);
+            else
+                CHECK(t.skippable == 0);
             // Guard the test itself: almost every ray must be judged, half of them inwards.
             CHECK(t.judged >= kRaysPerCase * 9 / 10);
             CHECK(t.inward >= kRaysPerCase * 4 / 10);

@@ -89,11 +89,13 @@ void keep_own(const Bvh* bvh, std::int32_t slot, const Ray& line, CrossingList& 
 
 }  // namespace
 
-std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range) {
+std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
+                               std::int32_t leaving) {
     std::optional<Hit> best;
     for_candidates<true>(
         scene, bvh, ray, range,
         [&](std::int32_t i, const Shape& shape, std::int32_t) {
+            if (i == leaving) return true;
             // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
             // (A primitive in pieces may come again: its hit is no nearer the second time.)
             if (auto hit = first_hit(shape, ray, range)) {
@@ -105,7 +107,7 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
         },
         [&](std::int32_t i, const Shape&, double t) {
             // Tested against the range as it was when the walk reached the sphere's oct.
-            if (t < range.hi) {
+            if (t < range.hi && i != leaving) {
                 range.hi = t;
                 best = Hit{t, i, Part::surface};
             }
@@ -115,8 +117,8 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 }
 
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
-                           std::int32_t* occluder) {
-    if (occluder && *occluder >= 0 &&
+                           std::int32_t* occluder, std::int32_t leaving) {
+    if (occluder && *occluder >= 0 && *occluder != leaving &&
         first_hit(scene.primitives[static_cast<size_t>(*occluder)].shape, ray, range))
         return 0.0;
     double passed = 1.0;
@@ -141,9 +143,11 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
     for_candidates<false>(
         scene, bvh, ray, range,
         [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
-            return first_hit(shape, ray, range) ? pass(i, shape, slot) : true;
+            return i == leaving || !first_hit(shape, ray, range) ? true : pass(i, shape, slot);
         },
-        [&](std::int32_t i, const Shape& shape, double) { return pass(i, shape, -1); });
+        [&](std::int32_t i, const Shape& shape, double) {
+            return i == leaving ? true : pass(i, shape, -1);
+        });
     return passed;
 }
 
@@ -188,14 +192,15 @@ void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count
 }
 
 void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, const Range* ranges,
-                          int count, std::int32_t* const* occluders, double* passed) {
+                          int count, std::int32_t* const* occluders, const std::int32_t* leaving,
+                          double* passed) {
     if (count <= 0) return;
     // First each ray's cached blocker, as shadow_transmission does.
     unsigned open = 0;
     for (int r = 0; r < count; ++r) {
         std::int32_t* occluder = occluders[r];
         passed[r] = 1.0;
-        if (occluder && *occluder >= 0 &&
+        if (occluder && *occluder >= 0 && *occluder != leaving[r] &&
             first_hit(scene.primitives[static_cast<size_t>(*occluder)].shape, rays[r], ranges[r]))
             passed[r] = 0.0;
         else
@@ -207,7 +212,7 @@ void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, c
     for (int r = 0; r < kRayPacket; ++r) t_hi[r] = r < count ? ranges[r].hi : 0.0;
     unsigned alone = 0;  // rays that met a transparent surface
     auto meet = [&](std::int32_t i, const Shape& shape, int r) {
-        if (!first_hit(shape, rays[r], ranges[r])) return false;
+        if (i == leaving[r] || !first_hit(shape, rays[r], ranges[r])) return false;
         const Material& m =
             scene.materials[static_cast<size_t>(scene.primitives[static_cast<size_t>(i)].material)];
         if (m.transparency > 0.0) {
@@ -235,7 +240,8 @@ void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, c
     // Through glass, the order of the crossings decides the last bit: those rays go alone.
     for (int r = 0; r < count; ++r)
         if (alone >> r & 1u)
-            passed[r] = shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r]);
+            passed[r] =
+                shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r], leaving[r]);
 }
 
 namespace {

@@ -14,8 +14,12 @@
 
 namespace strahl {
 
-/// The nearest hit with t strictly inside `range`. `bvh` may be null (plain loop).
-std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range);
+/// The nearest hit with t strictly inside `range`. `bvh` may be null (plain loop). `leaving`
+/// names a primitive the ray leaves and cannot meet again (-1: none), which is not tested:
+/// the shader passes it for rays leaving a flat surface or the outside of a convex solid
+/// (render/whitted.cpp, left_behind), where the test would only find nothing.
+std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
+                               std::int32_t leaving = -1);
 
 /// The fraction of light that passes along the shadow ray within `range`: 0 behind any opaque
 /// surface (the walk stops at the first one); each crossing of a transparent surface multiplies
@@ -23,9 +27,9 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
 /// last bit, which can differ between the BVH and the loop), so no sorting is needed.
 /// `occluder`, if given, names an opaque primitive to try first (-1: none) and is set to the
 /// opaque primitive that blocked this ray: a cache of the last blocker, which never changes
-/// the result.
+/// the result. `leaving` as for closest_hit.
 double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
-                           std::int32_t* occluder = nullptr);
+                           std::int32_t* occluder = nullptr, std::int32_t leaving = -1);
 
 /// closest_hit(scene, &bvh, rays[r], Range::forward()) for `count` (at most kRayPacket) rays
 /// at once, into out[r]: neighbouring camera rays walk the BVH together
@@ -34,12 +38,14 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
 void closest_hits(const Scene& scene, const Bvh& bvh, const Ray* rays, int count,
                   std::optional<Hit>* out);
 
-/// shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r]) for `count` (at most
-/// kRayPacket) rays from t = 0 at once, into passed[r]: the shadow rays of neighbouring
-/// points toward one light walk together, each stopping at its first opaque blocker. A ray
-/// that meets a transparent surface is finished alone, so the result is the same.
+/// shadow_transmission(scene, &bvh, rays[r], ranges[r], occluders[r], leaving[r]) for `count`
+/// (at most kRayPacket) rays from t = 0 at once, into passed[r]: the shadow rays of
+/// neighbouring points toward one light walk together, each stopping at its first opaque
+/// blocker. A ray that meets a transparent surface is finished alone, so the result is the
+/// same.
 void shadow_transmissions(const Scene& scene, const Bvh& bvh, const Ray* rays, const Range* ranges,
-                          int count, std::int32_t* const* occluders, double* passed);
+                          int count, std::int32_t* const* occluders, const std::int32_t* leaving,
+                          double* passed);
 
 /// Every crossing of every primitive along the whole line, sorted by t (ties keep primitive
 /// order), each tagged with its primitive.

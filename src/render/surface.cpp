@@ -17,4 +17,15 @@ SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
     return sp;
 }
 
+std::int32_t left_behind(const Scene& scene, const SurfacePoint& sp) {
+    const Shape& shape = scene.primitives[static_cast<size_t>(sp.prim)].shape;
+    const bool flat = std::holds_alternative<Polygon>(shape) ||
+                      std::holds_alternative<Triangle>(shape) ||
+                      std::holds_alternative<Plane>(shape);
+    const bool convex = std::holds_alternative<Sphere>(shape) ||
+                        std::holds_alternative<Cylinder>(shape) ||
+                        std::holds_alternative<Cone>(shape) || std::holds_alternative<Box>(shape);
+    return flat || (convex && sp.front_face) ? sp.prim : -1;
+}
+
 }  // namespace strahl

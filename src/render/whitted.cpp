@@ -65,9 +65,11 @@ std::int32_t* occluder_slot(const TraceContext& ctx, std::int32_t prim, size_t l
     return ctx.occluders + pair % kShadowCacheEntries;
 }
 
-/// Direct light from every light source, with a shadow ray each.
+/// Direct light from every light source, with a shadow ray each; they skip `leaving`
+/// (left_behind).
 Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Material& m,
-                   const Color& base, const Vec3& to_eye, ShadingRecord* record) {
+                   const Color& base, const Vec3& to_eye, std::int32_t leaving,
+                   ShadingRecord* record) {
     Color sum{0.0};
     const auto& lights = ctx.scene.lights;
     for (size_t li = 0; li < lights.size(); ++li) {
@@ -83,8 +85,8 @@ Color direct_light(const TraceContext& ctx, const SurfacePoint& sp, const Materi
         }
         if (!s.cast) continue;
         ++ctx.counts.shadow;
-        double passed =
-            shadow_transmission(ctx.scene, ctx.bvh, ray, range, occluder_slot(ctx, sp.prim, li));
+        double passed = shadow_transmission(ctx.scene, ctx.bvh, ray, range,
+                                            occluder_slot(ctx, sp.prim, li), leaving);
         if (shadow_record) {
             shadow_record->cast = true;
             shadow_record->ray = ray;
@@ -105,6 +107,7 @@ struct Shading {
     Vec3 d{0.0};  ///< the unit ray direction
     Vec3 to_eye{0.0};
     Color base{0.0};
+    std::int32_t leaving = -1;  ///< left_behind(sp): what the shadow and reflected rays skip
 };
 
 Shading begin_shading(const Scene& scene, const Ray& ray, const Hit& hit) {
@@ -114,6 +117,7 @@ Shading begin_shading(const Scene& scene, const Ray& ray, const Hit& hit) {
     s.d = glm::normalize(ray.dir);
     s.to_eye = -s.d;
     s.base = surface_color(*s.m, s.sp.point, s.sp.normal);
+    s.leaving = left_behind(scene, s.sp);
     return s;
 }
 
@@ -166,14 +170,14 @@ Color finish_shading(const TraceContext& ctx, const Shading& s, const Color& dir
 }  // namespace
 
 Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
-            ShadingRecord* record) {
+            ShadingRecord* record, std::int32_t leaving) {
     const Scene& scene = ctx.scene;
     if (record) {
         record->ray = ray;
         record->depth = depth;
         record->weight = weight;
     }
-    auto hit = closest_hit(scene, ctx.bvh, ray, Range::forward());
+    auto hit = closest_hit(scene, ctx.bvh, ray, Range::forward(), leaving);
     if (!hit) {
         if (record) record->result = scene.image.background;
         return scene.image.background;
@@ -189,7 +193,7 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
         record->material = s.sp.material;
         record->ambient = scene.ambient * s.m->ambient * s.base;
     }
-    Color direct = direct_light(ctx, s.sp, *s.m, s.base, s.to_eye, record);
+    Color direct = direct_light(ctx, s.sp, *s.m, s.base, s.to_eye, s.leaving, record);
     return finish_shading(ctx, s, direct, depth, weight, record);
 }
 
@@ -213,6 +217,7 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
     Ray shadow[kRayPacket];
     Range range[kRayPacket];
     std::int32_t* occluder[kRayPacket];
+    std::int32_t leaving[kRayPacket];
     int lane_of[kRayPacket];
     for (size_t li = 0; li < scene.lights.size(); ++li) {
         const Light& light = scene.lights[li];
@@ -223,11 +228,12 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
             if (!setup[r].cast) continue;
             ++ctx.counts.shadow;
             occluder[n] = occluder_slot(ctx, shading[r].sp.prim, li);
+            leaving[n] = shading[r].leaving;
             lane_of[n++] = r;
         }
         if (n == 0) continue;
         double passed[kRayPacket];
-        shadow_transmissions(scene, *ctx.bvh, shadow, range, n, occluder, passed);
+        shadow_transmissions(scene, *ctx.bvh, shadow, range, n, occluder, leaving, passed);
         for (int k = 0; k < n; ++k) {
             const int r = lane_of[k];
             if (passed[k] <= 0.0) continue;
@@ -269,8 +275,9 @@ Color finish_shading(const TraceContext& ctx, const Shading& s, const Color& dir
         record->total_internal_reflection = b.total_internal_reflection;
     if (b.reflected) {
         ++ctx.counts.reflection;
-        result += b.w_reflect * trace(ctx, *b.reflected, depth + 1, weight * b.w_reflect,
-                                      child(ShadingRecord::Kind::reflection, b.w_reflect));
+        result +=
+            b.w_reflect * trace(ctx, *b.reflected, depth + 1, weight * b.w_reflect,
+                                child(ShadingRecord::Kind::reflection, b.w_reflect), s.leaving);
     }
     if (b.refracted) {
         ++ctx.counts.refraction;

@@ -36,9 +36,10 @@ struct TraceContext {
 /// `depth` is the ray's depth (camera ray = 1); `weight` its weight in the pixel, for the
 /// optional cutoff.
 /// With `record`, everything the shader does for this ray and its descendants is written into
-/// it (see render/shading_record.h).
+/// it (see render/shading_record.h). `leaving`: the primitive the ray leaves, if it cannot meet
+/// it again (closest_hit in render/intersect.h), else -1.
 Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
-            ShadingRecord* record = nullptr);
+            ShadingRecord* record = nullptr, std::int32_t leaving = -1);
 
 /// trace(ctx, rays[r], depth, weights[r]) for `count` (at most kRayPacket, render/intersect.h)
 /// rays, into out[r], with the same colours: for neighbouring camera rays, whose nearest hits,
