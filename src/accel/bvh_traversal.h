@@ -24,6 +24,9 @@ struct RayBoxTest {
     double origin[3];
     double dir[3];  ///< for the spheres an oct tests in its lanes
     double inv_dir[3];
+    /// inv_dir widened by kFarWiden, for the far planes of rays that start at t >= 0 (the
+    /// forward walks): one product per plane instead of two.
+    double far_inv[3];
     bool negative[3];
 
     RayBoxTest() = default;
@@ -32,6 +35,7 @@ struct RayBoxTest {
             origin[a] = ray.origin[a];
             dir[a] = ray.dir[a];
             inv_dir[a] = 1.0 / ray.dir[a];
+            far_inv[a] = inv_dir[a] * kFarWiden;
             // The sign bit, not `< 0`: for a -0 component 1/-0 = -inf, so the near plane is hi.
             negative[a] = std::signbit(ray.dir[a]);
         }
@@ -67,14 +71,14 @@ struct RayBoxTest {
 /// One axis of a slab test in the lanes of V: [t0, t1] is where each lane's ray lies between
 /// the axis's two planes (near plane first); narrows [t_lo, t_hi] to it. The distances are
 /// widened by a few ulps so rounding never loses a box the ray grazes; `kForward` (rays that
-/// start at t >= 0, every ray but a volume line) needs only the far one widened: a negative
-/// distance means a box behind the ray whichever way it rounds.
+/// start at t >= 0, every ray but a volume line) needs only the far one widened, and the
+/// caller has: t1 comes from RayBoxTest::far_inv, whose rounding the widening covers as it
+/// covers the product's (a negative distance means a box behind the ray whichever way it
+/// rounds).
 template <bool kForward, class V>
 [[gnu::always_inline]] inline void clip_slab(V t0, V t1, V& t_lo, V& t_hi) {
-    const V zero = V{} + 0.0;
-    if constexpr (kForward) {
-        t1 *= zero + RayBoxTest::kFarWiden;
-    } else {
+    if constexpr (!kForward) {
+        const V zero = V{} + 0.0;
         t0 *= t0 > zero ? zero + RayBoxTest::kNearWiden : zero + RayBoxTest::kFarWiden;
         t1 *= t1 > zero ? zero + RayBoxTest::kFarWiden : zero + RayBoxTest::kNearWiden;
     }
@@ -86,16 +90,18 @@ template <bool kForward, class V>
 /// The slab test of one ray against as many boxes as V has lanes, stored [axis][box] from
 /// `base` (a BvhPair or a BvhOct): narrows [t_lo, t_hi] per lane to where the ray is inside
 /// the box; a box is met where t_lo <= t_hi after. `near_offset`/`far_offset` are the byte
-/// offsets of each axis's planes the ray meets first and last (so the loads need no branch).
+/// offsets of each axis's planes the ray meets first and last (so the loads need no branch);
+/// `far_inv` is the reciprocal for the far planes (clip_slab says which).
 template <bool kForward, class V>
 [[gnu::always_inline]] inline void slab_lanes(const char* base, const std::size_t* near_offset,
                                               const std::size_t* far_offset, const V* origin,
-                                              const V* inv_dir, V& t_lo, V& t_hi) {
+                                              const V* inv_dir, const V* far_inv, V& t_lo,
+                                              V& t_hi) {
     for (int a = 0; a < 3; ++a) {
         V near, far;
         __builtin_memcpy(&near, base + near_offset[a], sizeof near);
         __builtin_memcpy(&far, base + far_offset[a], sizeof far);
-        clip_slab<kForward>((near - origin[a]) * inv_dir[a], (far - origin[a]) * inv_dir[a], t_lo,
+        clip_slab<kForward>((near - origin[a]) * inv_dir[a], (far - origin[a]) * far_inv[a], t_lo,
                             t_hi);
     }
 }
@@ -106,6 +112,7 @@ struct RayPairTest {
     using Lanes = double __attribute__((vector_size(16)));
     Lanes origin[3];
     Lanes inv_dir[3];
+    Lanes far_inv[3];  ///< the far planes' reciprocal for forward rays (clip_slab)
     // Byte offsets into a BvhPair of the planes the ray meets first and last on each axis, so
     // the loads need no branch.
     std::size_t near_offset[3];
@@ -116,6 +123,7 @@ struct RayPairTest {
         for (int a = 0; a < 3; ++a) {
             origin[a] = Lanes{t.origin[a], t.origin[a]};
             inv_dir[a] = Lanes{t.inv_dir[a], t.inv_dir[a]};
+            far_inv[a] = Lanes{t.far_inv[a], t.far_inv[a]};
             std::size_t lo = offsetof(BvhPair, lo) + sizeof(Lanes) * static_cast<std::size_t>(a);
             std::size_t hi = offsetof(BvhPair, hi) + sizeof(Lanes) * static_cast<std::size_t>(a);
             near_offset[a] = t.negative[a] ? hi : lo;
@@ -129,7 +137,7 @@ struct RayPairTest {
     int hits(const BvhPair& p, double lo, double hi, double t_enter[2]) const {
         Lanes t_lo{lo, lo}, t_hi{hi, hi};
         slab_lanes<kForward>(reinterpret_cast<const char*>(&p), near_offset, far_offset, origin,
-                             inv_dir, t_lo, t_hi);
+                             inv_dir, kForward ? far_inv : inv_dir, t_lo, t_hi);
         t_enter[0] = t_lo[0];
         t_enter[1] = t_lo[1];
         return (t_lo[0] <= t_hi[0] ? 1 : 0) | (t_lo[1] <= t_hi[1] ? 2 : 0);
@@ -220,11 +228,12 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
     // eight, the compiler would take the halves apart lane by lane).
     using V = std::conditional_t<kLevel == SimdLevel::avx512, PacketLanes8, PacketLanes4>;
     constexpr int kLanes = sizeof(V) / sizeof(double);
-    V origin[3], inv_dir[3];
+    V origin[3], inv_dir[3], far_inv[3];
     std::size_t near_offset[3], far_offset[3];
     for (int a = 0; a < 3; ++a) {
         origin[a] = V{} + test.origin[a];
         inv_dir[a] = V{} + test.inv_dir[a];
+        far_inv[a] = V{} + (kForward ? test.far_inv[a] : test.inv_dir[a]);
         std::size_t lo =
             offsetof(BvhOct, lo) + sizeof(double) * kOctWidth * static_cast<std::size_t>(a);
         std::size_t hi =
@@ -265,7 +274,7 @@ template <bool kForward, bool kOrdered, SimdLevel kLevel, class Visit>
                 const std::size_t lane_offset = sizeof(V) * static_cast<std::size_t>(h);
                 V t_lo = zero + range.lo, t_hi = zero + range.hi;
                 slab_lanes<kForward>(base + lane_offset, near_offset, far_offset, origin, inv_dir,
-                                     t_lo, t_hi);
+                                     far_inv, t_lo, t_hi);
                 mask |= compare_lanes<LaneCompare::less_equal, kLevel>(t_lo, t_hi) << (kLanes * h);
                 __builtin_memcpy(t + kLanes * h, &t_lo, sizeof t_lo);
             }
@@ -395,7 +404,7 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                                  : kLanes == 8 ? SimdLevel::avx512
                                                : SimdLevel::avx2;
     static_assert(kLanes * kGroups == kWidth && kWidth <= 16);
-    V origin[kGroups][3], inv_dir[kGroups][3];
+    V origin[kGroups][3], inv_dir[kGroups][3], far_inv[kGroups][3];
     M negative[kGroups][3];
     for (int g = 0; g < kGroups; ++g)
         for (int a = 0; a < 3; ++a)
@@ -403,6 +412,7 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                 const RayBoxTest& t = tests[g * kLanes + l];
                 origin[g][a][l] = t.origin[a];
                 inv_dir[g][a][l] = t.inv_dir[a];
+                far_inv[g][a][l] = kForward ? t.far_inv[a] : t.inv_dir[a];
                 negative[g][a][l] = t.negative[a] ? -1 : 0;
             }
     const V zero = V{} + 0.0;
@@ -431,10 +441,12 @@ template <class V, class M, int kWidth, bool kSimd, bool kForward, bool kOrdered
                 V t_lo = zero + lo, t_far;
                 __builtin_memcpy(&t_far, t_hi + g * kLanes, sizeof t_far);
                 for (int a = 0; a < 3; ++a) {
-                    V t_box_lo = (zero + p.lo[a][c] - origin[g][a]) * inv_dir[g][a];
-                    V t_box_hi = (zero + p.hi[a][c] - origin[g][a]) * inv_dir[g][a];
-                    clip_slab<kForward>(negative[g][a] ? t_box_hi : t_box_lo,
-                                        negative[g][a] ? t_box_lo : t_box_hi, t_lo, t_far);
+                    // Each lane's near and far planes, by the sign of its direction.
+                    const V lo_plane = zero + p.lo[a][c], hi_plane = zero + p.hi[a][c];
+                    const V near = negative[g][a] ? hi_plane : lo_plane;
+                    const V far = negative[g][a] ? lo_plane : hi_plane;
+                    clip_slab<kForward>((near - origin[g][a]) * inv_dir[g][a],
+                                        (far - origin[g][a]) * far_inv[g][a], t_lo, t_far);
                 }
                 m[c] |= compare_lanes<LaneCompare::less_equal, kLevel>(t_lo, t_far) << (g * kLanes);
                 __builtin_memcpy(enter[c] + g * kLanes, &t_lo, sizeof t_lo);
