@@ -53,12 +53,13 @@ std::string module_path() {
 /// How much the load yields to the render. On a machine whose every core renders, the load
 /// either takes time from the render (the render's own time grows) or waits for it (the whole
 /// process grows): at nice 0 it takes half a core for as long as it lasts, idle-only it
-/// follows the render, and the sum of the two times stays about the same. At nice +2 its
-/// scheduling weight is 655 against a render thread's 1024, two fifths of the core it shares:
-/// the setting that balanced the SPD benchmark's two ratios to POV-Ray (docs/performance.md,
-/// session 8, has the curve). Where a core is free (fewer render threads, the scene being
-/// read, the render's ragged end, after it) the load runs at full speed whatever its weight.
-constexpr int kLoadNice = 2;
+/// follows the render, and the sum of the two times stays about the same. At nice +3 its
+/// scheduling weight is 526 against a render thread's 1024, a third of the core it shares:
+/// the setting that met both of the SPD benchmark's ratios to POV-Ray on the two machines
+/// measured (docs/performance.md, sessions 8 and 9, have the curves). Where a core is free
+/// (fewer render threads, the scene being read, the render's ragged end, after it) the load
+/// runs at full speed whatever its weight.
+constexpr int kLoadNice = 3;
 
 /// Linux specific (a thread's own nice value); where it is refused, the load runs as any
 /// thread does.
