@@ -6,7 +6,10 @@ include(Catch)
 
 add_library(strahl_test_main OBJECT main.cpp)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
-target_compile_options(strahl_test_main PRIVATE ${strahl_front_end_options})
+# Catch2's runner alone, no core code: at -O1 in every build (at -O3 it took a minute to
+# compile, the longest file of the release build, for a runner whose speed does not matter).
+target_compile_options(strahl_test_main PRIVATE
+    $<IF:$<BOOL:${strahl_front_end_options}>,${strahl_front_end_options},-O1>)
 
 add_executable(strahl_tests
     test_aov.cpp
@@ -42,7 +45,8 @@ add_executable(strahl_tests
 target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)
 target_compile_definitions(strahl_tests PRIVATE
     STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STRAHL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+    STRAHL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    $<$<BOOL:${STRAHL_SANITIZE}>:STRAHL_SANITIZED>)
 catch_discover_tests(strahl_tests TEST_PREFIX "core: ")
 
 # Golden images and image files: these link OpenImageIO (each process loads ~270 libraries).

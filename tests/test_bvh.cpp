@@ -27,7 +27,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Under the sanitizers (CI's second run of the suite, 10-20 times slower) fewer rays: that run
+// looks for memory and undefined behaviour; the release run compares the full count.
+#ifdef STRAHL_SANITIZED
+constexpr int kRaysPerScene = 8000;
+#else
 constexpr int kRaysPerScene = 20000;
+#endif
 constexpr int kMaxDepth = 100;  // the traversal stack holds 128 entries
 
 bool contains(const Bounds& outer, const Bounds& inner) {
@@ -294,6 +300,7 @@ struct Comparison {
     int rays = 0, hits = 0, shadowed = 0, partly_lit = 0, crossings = 0;
     int hit_mismatch = 0, shadow_mismatch = 0, crossing_mismatch = 0;
     int cache_tries = 0;         // shadow rays that started with a cached blocker
+    int skips = 0;               // rays asked again with their nearest primitive skipped
     std::int32_t occluder = -1;  // the shadow cache, carried from ray to ray as in a render
     std::string first_failure;
 
@@ -322,6 +329,22 @@ void compare(const Scene& scene, const Bvh& bvh, const Ray& ray, Comparison& c,
                   (ref->prim == got->prim || ties_allowed)));
     if (!hit_ok) c.fail(c.hit_mismatch, "closest_hit differs", ray);
     c.hits += ref ? 1 : 0;
+
+    // Skipping a primitive (the shader's rays skip the one they leave, left_behind): the BVH,
+    // its spheres in the octs' lanes included, skips what the loop skips and never names it.
+    if (ref && c.rays % 4 == 0) {
+        ++c.skips;
+        auto ref_skip = closest_hit(scene, nullptr, ray, Range::forward(), ref->prim);
+        auto got_skip = closest_hit(scene, &bvh, ray, Range::forward(), ref->prim);
+        bool skip_ok = ref_skip.has_value() == got_skip.has_value() &&
+                       (!ref_skip || (ref_skip->t == got_skip->t && ref_skip->prim != ref->prim &&
+                                      got_skip->prim != ref->prim &&
+                                      (ref_skip->prim == got_skip->prim || ties_allowed)));
+        if (!skip_ok) c.fail(c.hit_mismatch, "closest_hit skipping a primitive differs", ray);
+        double a = shadow_transmission(scene, nullptr, ray, Range::forward(), nullptr, ref->prim);
+        double b = shadow_transmission(scene, &bvh, ray, Range::forward(), nullptr, ref->prim);
+        if (a != b) c.fail(c.shadow_mismatch, "shadow_transmission skipping one differs", ray);
+    }
 
     // Shadow rays over part of the ray, and over all of it.
     for (double reach : {ref ? 0.5 * ref->t : 1.0, kInfinity}) {
@@ -528,6 +551,7 @@ void check_spd_scene(const char* name) {
     CHECK(c.shadowed > 0);
     CHECK(c.partly_lit > 0);
     CHECK(c.cache_tries > 0);
+    CHECK(c.skips > kRaysPerScene / 20);
 }
 
 void check_random_scene(int count) {
