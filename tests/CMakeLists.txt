@@ -8,8 +8,7 @@ add_library(strahl_test_main OBJECT main.cpp)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
 # Catch2's runner alone, no core code: at -O1 in every build (at -O3 it took a minute to
 # compile, the longest file of the release build, for a runner whose speed does not matter).
-target_compile_options(strahl_test_main PRIVATE
-    $<IF:$<BOOL:${strahl_front_end_options}>,${strahl_front_end_options},-O1>)
+target_compile_options(strahl_test_main PRIVATE -O1 ${strahl_front_end_options})
 
 add_executable(strahl_tests
     test_aov.cpp

@@ -46,10 +46,23 @@ struct CandidateVisitor : LeafVisitor<Fn> {
 /// tree), for in_piece: a primitive in pieces comes once per piece the ray reaches. With
 /// `on_sphere`, a sphere the walk tested itself comes to `on_sphere(index, shape, t)` instead,
 /// only when the ray hits it, nearest at t inside `range` (as first_hit would say). Both return
-/// false to stop.
-template <bool kOrdered, class Fn, class OnSphere = std::nullptr_t>
-void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range, Fn&& fn,
-                    OnSphere on_sphere = nullptr) {
+/// false to stop. Primitive `leaving` (closest_hit's, -1: none) comes to neither.
+template <bool kOrdered, class AnyFn, class AnyOnSphere = std::nullptr_t>
+void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Range& range,
+                    std::int32_t leaving, AnyFn&& any_fn, AnyOnSphere any_on_sphere = nullptr) {
+    auto fn = [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
+        return i == leaving || any_fn(i, shape, slot);
+    };
+    auto on_sphere = [&] {
+        if constexpr (std::is_null_pointer_v<AnyOnSphere>)
+            return nullptr;
+        else
+            return [&](std::int32_t i, const Shape& shape, double t) {
+                return i == leaving || any_on_sphere(i, shape, t);
+            };
+    }();
+    using Fn = decltype(fn);
+    using OnSphere = decltype(on_sphere);
     const auto& prims = scene.primitives;
     if (!bvh) {
         for (size_t i = 0; i < prims.size(); ++i)
@@ -93,9 +106,8 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
                                std::int32_t leaving) {
     std::optional<Hit> best;
     for_candidates<true>(
-        scene, bvh, ray, range,
+        scene, bvh, ray, range, leaving,
         [&](std::int32_t i, const Shape& shape, std::int32_t) {
-            if (i == leaving) return true;
             // first_hit only returns hits nearer than range.hi, which shrinks as hits are found.
             // (A primitive in pieces may come again: its hit is no nearer the second time.)
             if (auto hit = first_hit(shape, ray, range)) {
@@ -107,7 +119,7 @@ std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ra
         },
         [&](std::int32_t i, const Shape&, double t) {
             // Tested against the range as it was when the walk reached the sphere's oct.
-            if (t < range.hi && i != leaving) {
+            if (t < range.hi) {
                 range.hi = t;
                 best = Hit{t, i, Part::surface};
             }
@@ -141,13 +153,11 @@ double shadow_transmission(const Scene& scene, const Bvh* bvh, const Ray& ray, R
         return true;
     };
     for_candidates<false>(
-        scene, bvh, ray, range,
+        scene, bvh, ray, range, leaving,
         [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
-            return i == leaving || !first_hit(shape, ray, range) ? true : pass(i, shape, slot);
+            return first_hit(shape, ray, range) ? pass(i, shape, slot) : true;
         },
-        [&](std::int32_t i, const Shape& shape, double) {
-            return i == leaving ? true : pass(i, shape, -1);
-        });
+        [&](std::int32_t i, const Shape& shape, double) { return pass(i, shape, -1); });
     return passed;
 }
 
@@ -301,7 +311,7 @@ void all_crossings(const Scene& scene, const Bvh* bvh, const Ray* lines, int cou
 
 void all_crossings(const Scene& scene, const Bvh* bvh, const Ray& line, CrossingList& out) {
     out.clear();
-    for_candidates<false>(scene, bvh, line, Range::universe(),
+    for_candidates<false>(scene, bvh, line, Range::universe(), -1,
                           [&](std::int32_t i, const Shape& shape, std::int32_t slot) {
                               size_t first = out.size();
                               crossings(shape, line, out);
