@@ -72,3 +72,8 @@ if(STRAHL_BUILD_PREVIEW)
     target_sources(strahl_cli_tests PRIVATE test_cli_view.cpp)
 endif()
 catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")
+
+# The fuzz targets, each replaying its seeds (a libFuzzer build adds them from the top instead).
+if(NOT STRAHL_FUZZ)
+    add_subdirectory(fuzz)
+endif()

@@ -1,20 +1,42 @@
-# libFuzzer targets for every reader of untrusted files (docs/hardening.md), built only with
-# -DSTRAHL_FUZZ=ON and clang. tools/fuzz builds and runs them; each links strahl_core built
-# with coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer.
+# The fuzz targets for every reader of untrusted files (docs/hardening.md). With -DSTRAHL_FUZZ=ON
+# and clang they link libFuzzer (tools/fuzz builds and runs them, over strahl_core built with
+# coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer). In the test suite
+# they link replay_main.cpp instead and replay their seeds, the files of their format in scenes/
+# and tests/data/, as CTest tests: the targets keep building, and under the sanitize preset the
+# seeds are read under its sanitizers.
 add_custom_target(strahl_fuzz)
 
-function(strahl_add_fuzzer name source)
+if(STRAHL_FUZZ)
+    set(fuzz_output_dir ${PROJECT_BINARY_DIR}/fuzz)
+else()
+    add_library(strahl_fuzz_replay OBJECT replay_main.cpp)
+    target_link_libraries(strahl_fuzz_replay PRIVATE strahl_options)
+    set(fuzz_output_dir ${CMAKE_CURRENT_BINARY_DIR})
+    # Includes named by a seed resolve against the working folder, kept empty as tools/fuzz
+    # keeps it, so every seed is read as the fuzzer reads it.
+    set(fuzz_cwd ${CMAKE_CURRENT_BINARY_DIR}/cwd)
+    file(MAKE_DIRECTORY ${fuzz_cwd})
+endif()
+
+function(strahl_add_fuzzer name source extension)
     add_executable(${name} ${source})
     target_link_libraries(${name} PRIVATE strahl_core strahl_options)
-    target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)
+    set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${fuzz_output_dir})
     add_dependencies(strahl_fuzz ${name})
+    if(STRAHL_FUZZ)
+        target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+    else()
+        target_link_libraries(${name} PRIVATE strahl_fuzz_replay)
+        add_test(NAME seeds.${name}
+            COMMAND ${name} ${extension} ${PROJECT_SOURCE_DIR}/scenes ${PROJECT_SOURCE_DIR}/tests/data
+            WORKING_DIRECTORY ${fuzz_cwd})
+    endif()
 endfunction()
 
-strahl_add_fuzzer(fuzz_scene fuzz_scene.cpp)
-strahl_add_fuzzer(fuzz_nff fuzz_nff.cpp)
+strahl_add_fuzzer(fuzz_scene fuzz_scene.cpp scene)
+strahl_add_fuzzer(fuzz_nff fuzz_nff.cpp nff)
 # One mesh reader per target, so each gets its own corpus and its own coverage figure.
 foreach(format obj stl ply off)
-    strahl_add_fuzzer(fuzz_${format} fuzz_mesh_reader.cpp)
+    strahl_add_fuzzer(fuzz_${format} fuzz_mesh_reader.cpp ${format})
     target_compile_definitions(fuzz_${format} PRIVATE STRAHL_FUZZ_MESH_NAME="fuzz.${format}")
 endforeach()
