@@ -82,6 +82,12 @@ add_library(strahl_io_module MODULE io/image_module_entry.cpp)
 target_link_libraries(strahl_io_module PRIVATE strahl_io strahl_options)
 set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX lib
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+# Beside it, the libraries it loads, in the order the loader opens them (libstrahl-io.so.deps).
+add_custom_command(TARGET strahl_io_module POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:strahl_io_module>
+        -DOUTPUT=$<TARGET_FILE:strahl_io_module>.deps
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/io/list_dependencies.cmake
+    VERBATIM)
 
 add_executable(strahl
     app/interrupt.cpp

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <mutex>  // std::call_once
 #include <thread>
 
@@ -53,13 +54,13 @@ std::string module_path() {
 /// How much the load yields to the render. On a machine whose every core renders, the load
 /// either takes time from the render (the render's own time grows) or waits for it (the whole
 /// process grows): at nice 0 it takes half a core for as long as it lasts, idle-only it
-/// follows the render, and the sum of the two times stays about the same. At nice +3 its
-/// scheduling weight is 526 against a render thread's 1024, a third of the core it shares:
-/// the setting that met both of the SPD benchmark's ratios to POV-Ray on the two machines
-/// measured (docs/performance.md, sessions 8 and 9, have the curves). Where a core is free
-/// (fewer render threads, the scene being read, the render's ragged end, after it) the load
-/// runs at full speed whatever its weight.
-constexpr int kLoadNice = 3;
+/// follows the render, and the sum of the two times stays about the same. At nice +5 its
+/// scheduling weight is 335 against a render thread's 1024, a quarter of the core it shares:
+/// the setting that balanced the SPD benchmark's two ratios to POV-Ray once the load was
+/// opened leaves first (docs/performance.md, sessions 8 to 10, have the curves; +3 did before).
+/// Where a core is free (fewer render threads, the scene being read, the render's ragged end,
+/// after it) the load runs at full speed whatever its weight.
+constexpr int kLoadNice = 5;
 
 /// Linux specific (a thread's own nice value); where it is refused, the load runs as any
 /// thread does.
@@ -93,11 +94,34 @@ void grow_arena_in_huge_pages() {
     mallopt(M_MMAP_THRESHOLD, kDefaultThreshold);
 }
 
+/// Opens the libraries the module needs one by one, in the order of the list the build wrote
+/// beside it (io/list_dependencies.cmake), before the module. Each dlopen binds the symbols its
+/// new libraries use by walking its scope, the libraries it loaded in order, until one defines
+/// each. Opened together with the module, every one of ~260 libraries looks up its symbols
+/// along all of them, and most of ~250,000 lookups (a C++ library's references to its own
+/// vtables and functions) walk far: half the load's time. Opened leaves first, a library's
+/// scope is itself and what it needs, and the same libraries load in a third less time
+/// (docs/performance.md, session 10). A library that cannot open alone (one that uses a
+/// sibling it does not name) fails here and loads with the module, as all did before; a
+/// missing or stale list only costs that time back. What changes is which copy a symbol
+/// defined twice binds to: the ones seen are copies of the same code (C++ template and inline
+/// functions, BLAS's error handler), and objects that must be one per process (C++ static
+/// locals and template members) are "unique" symbols, which the loader keeps one of whatever
+/// the scope.
+void open_dependencies_leaves_first(const std::string& module) {
+    std::ifstream list(module + ".deps");
+    std::string library;
+    while (std::getline(list, library))
+        if (!library.empty()) dlopen(library.c_str(), RTLD_LAZY | RTLD_LOCAL);
+    dlerror();  // the failures above are not the module's
+}
+
 void load() {
     Loader& l = loader();
     std::string path = module_path();
     yield_to_the_render();
     grow_arena_in_huge_pages();
+    open_dependencies_leaves_first(path);
     // RTLD_LAZY: functions are bound on first call, so only the few the write uses are ever
     // looked up (a fifth less start-up than binding all of them now).
     l.handle = dlopen(path.c_str(), RTLD_LAZY | RTLD_LOCAL);
