@@ -2,8 +2,10 @@
 // example, caps and rims, parallel and grazing lines, and bounds.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "geometry/shape.h"
+#include "random_geometry.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -185,6 +187,33 @@ TEST_CASE("cylinder, capped: lines parallel to the axis", "[cylinder]") {
         CHECK(x[1].kind == CrossingKind::exit);
         CHECK(x[1].part == Part::cap_top);
         CHECK_THAT(x[1].t, WithinAbs(7.0, kExact));
+    }
+}
+
+TEST_CASE("cylinder, capped: a ray along an oblique axis from inside leaves by the top cap",
+          "[cylinder]") {
+    // The ray's direction is the axis as a scene computes it (top - base, scaled), so it is
+    // parallel to c.axis only up to rounding: dir × axis is then nothing but rounding, which a
+    // far base must not turn into a miss (a refracted ray along a rod once missed its cap).
+    std::mt19937_64 rng(16);
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3 base{testing::uniform(rng, -100, 100), testing::uniform(rng, -100, 100),
+                        testing::uniform(rng, -100, 100)};
+        const double height = testing::uniform(rng, 1.0, 100.0);
+        const double radius = testing::uniform(rng, 0.05, 1.0);
+        Cylinder c = make_cylinder(base, base + height * testing::random_unit(rng), radius,
+                                   CylinderKind::capped);
+        const Vec3 across = glm::normalize(glm::cross(c.axis, testing::random_unit(rng)));
+        const double along = testing::uniform(rng, 0.05, 0.95);
+        const double off = i % 4 == 0 ? 0.0 : testing::uniform(rng, 0.0, 0.5) * radius;
+        const Ray ray{base + along * height * c.axis + off * across,
+                      (c.top - c.base) * testing::uniform(rng, 0.1, 10.0)};
+        INFO("ray " << i << ": height " << height << ", radius " << radius << ", off " << off);
+        auto hit = first_hit(c, ray, Range::forward());
+        REQUIRE(hit);
+        CHECK(hit->part == Part::cap_top);
+        const double expected = (1.0 - along) * height / glm::length(ray.dir);
+        CHECK_THAT(hit->t, WithinAbs(expected, 1e-9 * (1.0 + expected)));
     }
 }
 

@@ -2,6 +2,8 @@
 // Every epsilon used by geometry, shading or rendering is named here, once.
 #pragma once
 
+#include <limits>
+
 #include "core/math.h"
 
 namespace strahl {
@@ -27,6 +29,14 @@ inline constexpr double kQuarticDoubleRel = 1e-12;
 /// with a test that needs no division. The margin is far above the rounding of either test, so
 /// a line it rejects is one the exact test misses too: the answers are the same, only sooner.
 inline constexpr double kQuickMissRel = 1e-6;
+
+/// The cylinder's quick miss measures the line's distance from the axis with n = dir × axis,
+/// whose rounding (a few ulps of |dir|) is all there is of n for a line along the axis; a far
+/// origin then turns that noise into any distance at all. So it rejects only where |o·n| is at
+/// least this fraction of |o|·|dir|, which keeps the rounding of o·n under a quarter of
+/// kQuickMissRel: the lines it trusts are those more than ~4e-9 rad off the axis's direction.
+inline constexpr double kAxisCrossFloor =
+    16.0 * std::numeric_limits<double>::epsilon() / kQuickMissRel;
 
 /// Secondary rays start this far off the surface, scaled by the hit point's magnitude
 /// (mitsuba's (1 + max|p|)·ε), so the offset is right at every scale of the scene.

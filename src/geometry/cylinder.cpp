@@ -36,12 +36,16 @@ bool runs_parallel(double component, const Vec3& dir) {
 /// Whether the line surely passes farther than the radius from the axis: the cheap test most
 /// lines fail, tried before the frame is built. The line's distance from the axis is
 /// |o·n| / |n| with o = origin - base and n = dir × axis, which is passes_clear's
-/// |o_perp × d_perp| / |d_perp| in fewer operations, compared with the same margin. A line along
-/// the axis (n = 0) is never rejected.
+/// |o_perp × d_perp| / |d_perp| in fewer operations, compared with the same margin. A line
+/// along the axis, or so nearly along it that n is rounding (kAxisCrossFloor), is never
+/// rejected: the frame's test decides (a ray refracted along a rod's axis, where o·n was
+/// rounding times the distance to the base and the rod was missed).
 bool passes_clear_of_axis(const Cylinder& c, const Ray& ray) {
+    Vec3 o = ray.origin - c.base;
     Vec3 n = glm::cross(ray.dir, c.axis);
-    double s = glm::dot(ray.origin - c.base, n);
-    return s * s > (1.0 + kQuickMissRel) * (c.radius * c.radius) * glm::dot(n, n);
+    double s = glm::dot(o, n);
+    return s * s > (1.0 + kQuickMissRel) * (c.radius * c.radius) * glm::dot(n, n) &&
+           s * s > kAxisCrossFloor * kAxisCrossFloor * glm::dot(o, o) * glm::dot(ray.dir, ray.dir);
 }
 
 /// The chord of the infinite cylinder, and the line's frame `f`; false if the line misses it.
