@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "cli_sandbox.h"
 
@@ -134,12 +135,48 @@ TEST_CASE("a missing scene or an unknown image format is exit 2", "[cli]") {
     CHECK_FALSE(box.exists("picture.xyz"));
 }
 
-TEST_CASE("an output that cannot be written is exit 1", "[cli]") {
+TEST_CASE("an output into a folder that is not there is refused before the render", "[cli]") {
     Sandbox box;
     box.write("small.scene", kSmallScene);
-    Result r = box.run(strahl("render small.scene -o no/such/folder/x.png"));
-    CHECK(r.code == 1);
-    CHECK(r.err.find("cannot write") != std::string::npos);
+    box.write("file.txt", "not a folder");
+    for (const char* output : {"no/such/folder/x.png", "file.txt/x.png"}) {
+        CAPTURE(output);
+        Result r = box.run(strahl(std::string("render small.scene --spp 64 -o ") + output));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::Contains(std::string("cannot write '") + output +
+                                          "': there is no folder"));
+        CHECK(r.out.empty());  // no summary line: nothing was rendered
+    }
+    // The write's own failures, found at the end, are exit 1 ("output:" tests).
+}
+
+TEST_CASE("a mistyped command or flag value says what is wrong, exit 2", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    Result typo = box.run(strahl("rendr small.scene"));
+    CHECK(typo.code == 2);
+    CHECK(typo.err ==
+          "strahl: error: unknown command 'rendr' (did you mean 'render'?); the commands are "
+          "render, volume, ray and view\n");
+    Result file = box.run(strahl("small.scene"));
+    CHECK(file.code == 2);
+    CHECK_THAT(file.err, Catch::Contains("(to render that file: strahl render small.scene)"));
+    // Values: not a number at all, not a whole one, out of range; in strahl's own form.
+    const std::pair<const char*, const char*> values[] = {
+        {"--width abc", "strahl: error: --width: 'abc' is not a whole number"},
+        {"--spp 2.5", "strahl: error: --spp: '2.5' is not a whole number"},
+        {"--spp 0", "strahl: error: --spp: 0 is not from 1 to 1024"},
+    };
+    for (const auto& [flag, message] : values) {
+        CAPTURE(flag);
+        Result r = box.run(strahl(std::string("render small.scene -o x.png ") + flag));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::StartsWith(message));
+        CHECK_FALSE(box.exists("x.png"));
+    }
+    Result nan = box.run(strahl("volume small.scene --margin nan"));
+    CHECK(nan.code == 2);
+    CHECK_THAT(nan.err, Catch::StartsWith("strahl: error: --margin: nan is not from 1 to 100"));
 }
 
 TEST_CASE("a region outside the image is exit 2", "[cli]") {

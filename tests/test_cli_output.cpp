@@ -31,6 +31,7 @@ TEST_CASE("output: a failed command leaves an existing image as it was", "[outpu
         "render bad.scene -o old.png",        // a bad scene
         "render missing.scene -o old.exr",    // no scene
         "render s.scene -o old.xyz",          // an unknown format
+        "render s.scene -o nowhere/old.png",  // a folder that is not there
         "render s.scene -o old.png --region 0 0 999 10",
         "volume bad.scene --map map.png",
         "volume s.scene --map map.png --rays 1",

@@ -163,8 +163,13 @@ TEST_CASE("a region image records its place in the full frame", "[io]") {
 TEST_CASE("an unknown extension is bad input, found before any work", "[io]") {
     CHECK_THROWS_AS(check_output_path("out.xyz"), InputError);
     CHECK_THROWS_AS(check_output_path("out"), InputError);
-    CHECK_NOTHROW(check_output_path("dir/out.PNG"));
+    CHECK_NOTHROW(check_output_path((fs::temp_directory_path() / "out.PNG").string()));
     CHECK_NOTHROW(check_output_path("out.exr"));
+    // The folder must be there too, as a folder.
+    CHECK_THROWS_AS(check_output_path("no/such/folder/out.png"), InputError);
+    CHECK_THROWS_AS(check_output_path(std::string(STRAHL_SOURCE_DIR) + "/README.md/out.png"),
+                    InputError);
+    CHECK_NOTHROW(check_output_format("no/such/folder/out.png"));
 }
 
 TEST_CASE("a failed write leaves no file and keeps the old one", "[io]") {

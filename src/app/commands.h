@@ -6,6 +6,10 @@
 
 namespace strahl {
 
+/// The help of every command's scene argument: the files load_scene reads, by extension.
+inline constexpr const char* kSceneFileHelp =
+    "Scene file (.scene, .nff, or a mesh: .obj .stl .ply .off)";
+
 /// `strahl render`: registers the subcommand; the returned function runs it.
 std::function<int()> add_render_command(CLI::App& app);
 

@@ -3,16 +3,49 @@
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <new>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/diag.h"
 #include "io/image_module.h"
+#include "scene/suggest.h"
 
 namespace {
+
+/// The command line's errors in the form of every other error of strahl's.
+std::string failure_message(const CLI::App*, const CLI::Error& e) {
+    return fmt::format("strahl: error: {}\nRun with --help for more information.\n", e.what());
+}
+
+std::vector<std::string> command_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands(std::function<bool(const CLI::App*)>{}))
+        names.push_back(sub->get_name());
+    return names;
+}
+
+/// A first argument that is neither an option nor a command: CLI11 would only say that a
+/// command is required. Named, with the nearest command, or how to render it if it is a file.
+std::string unknown_command(const std::string& word, const std::vector<std::string>& names) {
+    std::vector<std::string_view> candidates(names.begin(), names.end());
+    std::string message = fmt::format("strahl: error: unknown command '{}'", word);
+    if (auto near = strahl::suggest(word, candidates))
+        message += fmt::format(" (did you mean '{}'?)", *near);
+    else if (std::filesystem::is_regular_file(word))
+        message += fmt::format(" (to render that file: strahl render {})", word);
+    message += "; the commands are";
+    for (size_t i = 0; i < names.size(); ++i)
+        message += (i == 0 ? " " : i + 1 == names.size() ? " and " : ", ") + names[i];
+    return message;
+}
 
 int run(int argc, char** argv) {
     using namespace strahl;
@@ -20,6 +53,7 @@ int run(int argc, char** argv) {
     app.set_version_flag("--version", std::string("strahl ") + STRAHL_VERSION);
     app.require_subcommand(1);
     app.footer("Run 'strahl COMMAND --help' for a command's options.");
+    app.failure_message(failure_message);
 
     std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
     auto render = add_render_command(app);
@@ -35,6 +69,12 @@ int run(int argc, char** argv) {
     // and cleans up after, not kill the process half-way through a file.
     std::signal(SIGXFSZ, SIG_IGN);
 
+    if (const std::vector<std::string> names = command_names(app);
+        argc > 1 && argv[1][0] != '-' &&
+        std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+        fmt::print(stderr, "{}\n", unknown_command(argv[1], names));
+        return 2;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

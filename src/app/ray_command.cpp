@@ -248,7 +248,7 @@ std::function<int()> add_ray_command(CLI::App& app) {
     auto a = std::make_shared<RayArgs>();
     CLI::App* cmd = app.add_subcommand(
         "ray", "Explain one ray: its crossings, segments and what it adds to a volume");
-    cmd->add_option("scene", a->scene, "Scene file (.scene or .nff)")->required();
+    cmd->add_option("scene", a->scene, kSceneFileHelp)->required();
     cmd->add_option("--from", a->from, "The ray's origin")
         ->expected(3)
         ->type_name("X Y Z")

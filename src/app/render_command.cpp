@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/flag_checks.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/diag.h"
@@ -148,23 +149,23 @@ int run_render(const RenderArgs& args) {
 std::function<int()> add_render_command(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();
     CLI::App* cmd = app.add_subcommand("render", "Render a scene to an image file");
-    cmd->add_option("scene", args->scene, "Scene file (.scene)")->required();
+    cmd->add_option("scene", args->scene, kSceneFileHelp)->required();
     cmd->add_option("-o,--output", args->output,
                     "Output image; the extension picks the format (" + supported_output_formats() +
                         "). Default: the scene's name with .png, in the current folder");
     cmd->add_option("--width", args->width, "Image width in pixels (overrides the scene)")
-        ->check(CLI::Range(1, limits::kMaxImageSide));
+        ->check(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--height", args->height, "Image height in pixels (overrides the scene)")
-        ->check(CLI::Range(1, limits::kMaxImageSide));
+        ->check(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--spp", args->spp,
                     "Samples per pixel: a square (1, 4, 9, 16, ...) is a stratified k x k grid; "
                     "any other count a golden-ratio (Fibonacci) lattice")
-        ->check(CLI::Range(1, limits::kMaxSamples));
+        ->check(in_range(1, limits::kMaxSamples));
     cmd->add_option("--max-depth", args->max_depth,
                     "Maximum ray depth, the camera ray counting as 1 (default 5)")
-        ->check(CLI::Range(1, limits::kMaxDepth));
+        ->check(in_range(1, limits::kMaxDepth));
     cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, limits::kMaxThreads));
+        ->check(in_range(1, limits::kMaxThreads));
     cmd->add_option("--region", args->region,
                     "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (same pixels as the full image)")
         ->expected(4)

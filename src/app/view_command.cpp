@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "app/commands.h"
+#include "app/flag_checks.h"
 #include "io/image_formats.h"
 #include "preview/viewer.h"
 #include "scene/limits.h"
@@ -14,20 +15,20 @@ std::function<int()> add_view_command(CLI::App& app) {
     auto o = std::make_shared<ViewerOptions>();
     CLI::App* cmd = app.add_subcommand(
         "view", "Show a scene's render live in a window, with mouse camera controls");
-    cmd->add_option("scene", o->scene, "Scene file (.scene or .nff)")->required();
+    cmd->add_option("scene", o->scene, kSceneFileHelp)->required();
     cmd->add_option("--width", o->width, "Image width in pixels (overrides the scene)")
-        ->check(CLI::Range(1, limits::kMaxImageSide));
+        ->check(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--height", o->height, "Image height in pixels (overrides the scene)")
-        ->check(CLI::Range(1, limits::kMaxImageSide));
+        ->check(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--spp", o->samples,
                     "Samples per pixel of the last refinement step (overrides the scene)")
-        ->check(CLI::Range(1, limits::kMaxSamples));
+        ->check(in_range(1, limits::kMaxSamples));
     cmd->add_option("--max-depth", o->max_depth,
                     "Maximum ray depth, the camera ray counting as 1 (default 5)")
-        ->check(CLI::Range(1, limits::kMaxDepth));
+        ->check(in_range(1, limits::kMaxDepth));
     cmd->add_option("--threads", o->threads,
                     "Render threads (default: all cores but one, which runs the window)")
-        ->check(CLI::Range(1, limits::kMaxThreads));
+        ->check(in_range(1, limits::kMaxThreads));
     cmd->add_option("--save-as", o->save_as,
                     "Where key S writes the image shown; the extension picks the format (" +
                         supported_output_formats() +
@@ -35,7 +36,7 @@ std::function<int()> add_view_command(CLI::App& app) {
     cmd->add_option("--frames", o->frames,
                     "Quit after N refinement steps (1/8 size, full size at 1 spp, the scene's "
                     "spp), or when the last is done")
-        ->check(CLI::Range(1, 1000000));
+        ->check(in_range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot,
                     "Write the last image shown to this file and quit once the render is done "
                     "(or after --frames steps)");

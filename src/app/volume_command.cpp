@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/flag_checks.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/cancel.h"
@@ -302,7 +303,7 @@ std::function<int()> add_volume_command(CLI::App& app) {
     VolumeRequest& q = a->request;
     CLI::App* cmd = app.add_subcommand(
         "volume", "Measure the volume of a scene's solids by casting rays through them");
-    cmd->add_option("scene", a->scene, "Scene file (.scene or .nff)")->required();
+    cmd->add_option("scene", a->scene, kSceneFileHelp)->required();
     cmd->add_option("--projection", a->projection,
                     "parallel: a window of parallel rays, each standing for an area (default); "
                     "central: rays from a camera, each standing for a pyramid")
@@ -321,12 +322,12 @@ std::function<int()> add_volume_command(CLI::App& app) {
                     "parallel to the rows; for comparison)")
         ->check(CLI::IsMember({"rotated", "aligned"}));
     cmd->add_option("--rays", q.rays, "Rays along the longer side of the window (default 1024)")
-        ->check(CLI::Range(2, limits::kMaxVolumeRays));
+        ->check(in_range(2, limits::kMaxVolumeRays));
     cmd->add_flag("--adaptive", q.adaptive,
                   "Cast more rays where neighbouring rays crossed different surfaces");
     cmd->add_option("--split", q.split,
                     "Adaptive: each refined cell gets split x split rays (default 4)")
-        ->check(CLI::Range(2, 16));
+        ->check(in_range(2, 16));
     cmd->add_option("--dir", a->dir, "View direction of a fitted view (default: oblique)")
         ->expected(3)
         ->type_name("X Y Z");
@@ -337,18 +338,18 @@ std::function<int()> add_volume_command(CLI::App& app) {
     cmd->add_option("--views", q.views,
                     "Estimate from K fixed directions and report each, their mean and standard "
                     "error (default 1)")
-        ->check(CLI::Range(1, limits::kMaxVolumeViews));
+        ->check(in_range(1, limits::kMaxVolumeViews));
     cmd->add_option("--replicas", q.replicas,
                     "Shifted lattices per view, for mean and standard error (default 4)")
-        ->check(CLI::Range(1, limits::kMaxVolumeReplicas));
+        ->check(in_range(1, limits::kMaxVolumeReplicas));
     cmd->add_option(
            "--margin", q.margin,
            "Fitted views: the window's size over that of the solids' projected bounding box "
            "(default 1.05)")
-        ->check(CLI::Range(1.0, 100.0));
+        ->check(in_range(1.0, 100.0));
     cmd->add_option("--distance", q.distance,
                     "Fitted central views: camera distance in bounding radii (default 3)")
-        ->check(CLI::Range(1.01, 1000.0));
+        ->check(in_range(1.01, 1000.0));
     cmd->add_option("--convergence", a->convergence,
                     "Also estimate at N = 16, 32, ... up to --rays and print the table, as text "
                     "or csv")
@@ -364,9 +365,9 @@ std::function<int()> add_volume_command(CLI::App& app) {
     q.map_size = 512;
     cmd->add_option("--map-size", q.map_size,
                     "Pixels along the thickness map's longer side (default 512)")
-        ->check(CLI::Range(16, limits::kMaxImageSide));
+        ->check(in_range(16, limits::kMaxImageSide));
     cmd->add_option("--threads", q.threads, "Worker threads (default: all cores)")
-        ->check(CLI::Range(1, limits::kMaxThreads));
+        ->check(in_range(1, limits::kMaxThreads));
     cmd->add_flag("--json", a->json, "Print the report as JSON on stdout");
     cmd->add_flag("-q,--quiet", a->quiet, "No progress bar, no report (errors only)");
     return [a] { return run_volume(*a); };

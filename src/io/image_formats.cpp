@@ -43,10 +43,21 @@ std::string supported_output_formats() {
     return list;
 }
 
-void check_output_path(const std::string& path) {
+void check_output_format(const std::string& path) {
     if (!find_format(path))
         throw InputError("cannot write '" + path + "': unknown image format (use one of: " +
                          supported_output_formats() + ")");
+}
+
+void check_output_path(const std::string& path) {
+    check_output_format(path);
+    // The file is created only once the image is done (beside it, then renamed): a folder
+    // that is not there would otherwise be found after the whole render.
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::error_code ec;
+    if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+        throw InputError("cannot write '" + path + "': there is no folder '" + folder.string() +
+                         "'");
 }
 
 unsigned char encode_srgb8_exact(float linear) {

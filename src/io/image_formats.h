@@ -18,8 +18,12 @@ struct FormatInfo {
 /// The format a path's extension names (case-insensitive), or nullptr.
 const FormatInfo* find_format(const std::string& path);
 
-/// Throws InputError unless the path's extension names a format we write (checked before any
-/// rendering, so a bad -o costs nothing and creates nothing).
+/// Throws InputError unless the path's extension names a format we write.
+void check_output_format(const std::string& path);
+
+/// Throws InputError unless the path's extension names a format we write and its folder
+/// exists: what the commands check before any rendering, so a bad -o costs nothing and creates
+/// nothing. (A folder gone by the time of the write is the write's failure.)
 void check_output_path(const std::string& path);
 
 /// The formats strahl writes, for --help: "png jpg jpeg tif tiff ppm bmp tga exr hdr".

@@ -37,7 +37,7 @@ bool encodes_in_memory(const FormatInfo& format) {
 }  // namespace
 
 void write_image(const std::string& path, const Image& image) {
-    check_output_path(path);
+    check_output_format(path);
     const FormatInfo* format = find_format(path);
 
     OIIO::ImageSpec spec(image.width, image.height, 3,
