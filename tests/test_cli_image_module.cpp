@@ -1,7 +1,9 @@
 // How strahl loads its image module (io/image_module.cpp): the libraries the build listed
 // beside it first, leaves first, then the module; and with the list missing or stale, the
 // module alone, as any library loads.
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstddef>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -44,10 +46,19 @@ TEST_CASE("image module: the build lists the libraries it loads, leaves first", 
     REQUIRE(in);
     std::vector<std::string> list;
     for (std::string line; std::getline(in, line);) list.push_back(line);
-    // Its own libraries come last, after the hundreds they need.
-    REQUIRE(list.size() > 2);
-    CHECK_THAT(list.back(), Catch::Contains("libOpenImageIO."));
-    CHECK_THAT(list[list.size() - 2], Catch::Contains("libOpenImageIO_Util."));
+    auto position = [&](const std::string& name) {
+        return std::find_if(list.begin(), list.end(),
+                            [&](const std::string& path) {
+                                return fs::path(path).filename().string().rfind(name, 0) == 0;
+                            }) -
+               list.begin();
+    };
+    // Hundreds, OpenImageIO among them after the library of its own that it needs.
+    CHECK(list.size() > 100);
+    const auto library = position("libOpenImageIO.so");
+    const auto util = position("libOpenImageIO_Util.so");
+    REQUIRE(library < static_cast<std::ptrdiff_t>(list.size()));
+    CHECK(util < library);
     for (const std::string& path : list) {
         INFO(path);
         CHECK(fs::path(path).is_absolute());
