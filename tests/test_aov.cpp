@@ -30,7 +30,10 @@ TEST_CASE("aov: normals, object ids, crossing counts and depths", "[aov]") {
     RenderOptions o;
     o.threads = 2;
     // The centre pixel looks straight at the first sphere: its normal points back at the eye.
-    Image n = render_aov(s, o, Aov::normal).image;
+    RenderResult normals = render_aov(s, o, Aov::normal);
+    CHECK(normals.counts.camera == 21 * 11);  // one ray a pixel, and nothing else
+    CHECK(normals.counts.total() == 21 * 11);
+    const Image& n = normals.image;
     CHECK(shown(n, 10, 5, 0) == Approx(0.5).margin(0.02));
     CHECK(shown(n, 10, 5, 1) == Approx(0.5).margin(0.02));
     CHECK(shown(n, 10, 5, 2) == Approx(0.0).margin(0.02));

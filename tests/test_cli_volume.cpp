@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 
 #include "cli_sandbox.h"
 
@@ -93,8 +95,11 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
                   std::string(kSolids) + "perspective { eye 0 0 -3  look_at 0 0 0  fov 10 }\n");
         Result r = box.run(strahl("volume narrow.scene --camera scene --rays 32 --map m.png"));
         CHECK(r.code == 2);
-        CHECK_THAT(r.err, Catch::Contains("error: 'ball' is not wholly inside the view"));
-        CHECK_THAT(r.err, Catch::Contains("--margin"));
+        // At the solid's statement, with what to change about the scene's camera.
+        CHECK_THAT(r.err, Catch::StartsWith(
+                              "narrow.scene:3:1: error: 'ball' is not wholly inside the view"));
+        CHECK_THAT(r.err, Catch::Contains("leaving out --camera scene"));
+        CHECK_THAT(r.err, !Catch::Contains("--margin"));  // which the scene's camera ignores
         CHECK_FALSE(box.exists("m.png"));
     }
     SECTION("the camera inside a solid") {
@@ -102,7 +107,32 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
                   std::string(kSolids) + "perspective { eye 0 0 0  look_at 0 0 1  fov 60 }\n");
         Result r = box.run(strahl("volume inside.scene --camera scene --rays 32"));
         CHECK(r.code == 2);
-        CHECK_THAT(r.err, Catch::Contains("error: the camera is inside 'ball'"));
+        CHECK_THAT(r.err,
+                   Catch::StartsWith("inside.scene:3:1: error: the camera is inside 'ball'"));
+    }
+    SECTION("flags the view would ignore are refused, each saying what it applies to") {
+        box.write("camera.scene",
+                  std::string(kSolids) + "perspective { eye 0 0 -30  look_at 0 0 0  fov 40 }\n");
+        const std::pair<const char*, const char*> refused[] = {
+            {"--camera scene --projection parallel", "contradicts --camera scene"},
+            {"--camera scene --margin 2", "--margin sizes a fitted view"},
+            {"--camera scene --distance 5", "--distance sizes a fitted view"},
+            {"--distance 5", "add --projection central"},
+            {"--split 3", "add --adaptive"},
+        };
+        for (const auto& [flags, message] : refused) {
+            CAPTURE(flags);
+            Result r = box.run(strahl(std::string("volume camera.scene --rays 32 ") + flags));
+            CHECK(r.code == 2);
+            CHECK_THAT(r.err, Catch::StartsWith("strahl: error: "));
+            CHECK_THAT(r.err, Catch::Contains(message));
+            CHECK(r.out.empty());
+        }
+        // Where they agree or apply, the same flags are taken.
+        for (const char* flags : {"--camera scene --projection central",
+                                  "--projection central --distance 5", "--adaptive --split 3"})
+            CHECK(box.run(strahl(std::string("volume camera.scene --rays 32 -q ") + flags)).code ==
+                  0);
     }
     SECTION("an unbounded solid, positioned") {
         box.write("pipe.scene", "cylinder { base 0 0 0  top 0 1 0  radius 1  infinite }\n");

@@ -126,8 +126,9 @@ int run_render(const RenderArgs& args) {
         result.image.width, result.image.height,
         options.region.pixels() > 0 ? fmt::format(" (region of {}x{})", image.width, image.height)
                                     : "",
-        image.samples, result.seconds, result.threads, short_count(c.camera), short_count(c.shadow),
-        short_count(c.reflection), short_count(c.refraction), rays_per_second / 1e6);
+        args.aov.empty() ? image.samples : 1, result.seconds, result.threads, short_count(c.camera),
+        short_count(c.shadow), short_count(c.reflection), short_count(c.refraction),
+        rays_per_second / 1e6);
     if (args.stats) {
         fmt::print(
             "rays\n  camera      {:>14}\n  shadow      {:>14}\n  reflection  {:>14}\n"

@@ -43,7 +43,30 @@ struct VolumeArgs {
     VolumeRequest request;
     bool json = false;
     bool quiet = false;
+    /// The flags that only some views or modes use, to refuse them where they would be ignored.
+    const CLI::Option* projection_flag = nullptr;
+    const CLI::Option* split_flag = nullptr;
+    const CLI::Option* margin_flag = nullptr;
+    const CLI::Option* distance_flag = nullptr;
 };
+
+/// Refuses flags the request would silently ignore: each says what it applies to.
+void check_flags_apply(const VolumeArgs& a) {
+    const VolumeRequest& q = a.request;
+    if (q.scene_camera && (a.margin_flag->count() > 0 || a.distance_flag->count() > 0))
+        throw InputError(fmt::format(
+            "{} sizes a fitted view, and --camera scene takes the scene's camera as it is: "
+            "leave out one of them",
+            a.margin_flag->count() > 0 ? "--margin" : "--distance"));
+    if (!q.scene_camera && q.projection != VolumeProjection::central &&
+        a.distance_flag->count() > 0)
+        throw InputError(
+            "--distance places the camera of a central view: add --projection central, or "
+            "leave it out");
+    if (!q.adaptive && a.split_flag->count() > 0)
+        throw InputError(
+            "--split sets how --adaptive refines a cell: add --adaptive, or leave it out");
+}
 
 SegmentCategory category(int i) {
     return static_cast<SegmentCategory>(i);
@@ -235,6 +258,7 @@ int run_volume(VolumeArgs& a) {
             throw InputError("--dir and --camera scene both set the view: give one of them");
         q.direction = d;
     }
+    check_flags_apply(a);
     if (a.weights == "pyramid" && q.projection != VolumeProjection::central && !q.scene_camera)
         throw InputError(
             "--weights pyramid applies to central projection: add "
@@ -263,6 +287,15 @@ int run_volume(VolumeArgs& a) {
 
     std::vector<std::string> warnings;
     Scene scene = load_scene(a.scene, &warnings, q.scene_camera);
+    if (q.scene_camera && a.projection_flag->count() > 0) {
+        const bool central = scene.camera.projection == Projection::perspective;
+        if (central != (q.projection == VolumeProjection::central))
+            throw InputError(fmt::format(
+                "--projection {} contradicts --camera scene: the scene's camera is {}, so its "
+                "projection is {} (leave out one of them)",
+                a.projection, central ? "perspective" : "orthographic",
+                central ? "central" : "parallel"));
+    }
     if (!a.map.empty()) {
         // Threads first: while the loader maps the image library, making one would wait.
         reserve_workers(worker_count(q.threads));
@@ -304,10 +337,11 @@ std::function<int()> add_volume_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "volume", "Measure the volume of a scene's solids by casting rays through them");
     cmd->add_option("scene", a->scene, kSceneFileHelp)->required();
-    cmd->add_option("--projection", a->projection,
-                    "parallel: a window of parallel rays, each standing for an area (default); "
-                    "central: rays from a camera, each standing for a pyramid")
-        ->check(CLI::IsMember({"parallel", "central"}));
+    a->projection_flag =
+        cmd->add_option("--projection", a->projection,
+                        "parallel: a window of parallel rays, each standing for an area (default); "
+                        "central: rays from a camera, each standing for a pyramid")
+            ->check(CLI::IsMember({"parallel", "central"}));
     cmd->add_option("--weights", a->weights,
                     "Central projection: exact (each pixel's solid angle, default) or pyramid "
                     "(the coursework's one pyramid for every ray: biased)")
@@ -325,9 +359,10 @@ std::function<int()> add_volume_command(CLI::App& app) {
         ->check(in_range(2, limits::kMaxVolumeRays));
     cmd->add_flag("--adaptive", q.adaptive,
                   "Cast more rays where neighbouring rays crossed different surfaces");
-    cmd->add_option("--split", q.split,
-                    "Adaptive: each refined cell gets split x split rays (default 4)")
-        ->check(in_range(2, 16));
+    a->split_flag =
+        cmd->add_option("--split", q.split,
+                        "Adaptive: each refined cell gets split x split rays (default 4)")
+            ->check(in_range(2, 16));
     cmd->add_option("--dir", a->dir, "View direction of a fitted view (default: oblique)")
         ->expected(3)
         ->type_name("X Y Z");
@@ -342,14 +377,16 @@ std::function<int()> add_volume_command(CLI::App& app) {
     cmd->add_option("--replicas", q.replicas,
                     "Shifted lattices per view, for mean and standard error (default 4)")
         ->check(in_range(1, limits::kMaxVolumeReplicas));
-    cmd->add_option(
-           "--margin", q.margin,
-           "Fitted views: the window's size over that of the solids' projected bounding box "
-           "(default 1.05)")
-        ->check(in_range(1.0, 100.0));
-    cmd->add_option("--distance", q.distance,
-                    "Fitted central views: camera distance in bounding radii (default 3)")
-        ->check(in_range(1.01, 1000.0));
+    a->margin_flag =
+        cmd->add_option(
+               "--margin", q.margin,
+               "Fitted views: the window's size over that of the solids' projected bounding box "
+               "(default 1.05)")
+            ->check(in_range(1.0, 100.0));
+    a->distance_flag =
+        cmd->add_option("--distance", q.distance,
+                        "Fitted central views: camera distance in bounding radii (default 3)")
+            ->check(in_range(1.01, 1000.0));
     cmd->add_option("--convergence", a->convergence,
                     "Also estimate at N = 16, 32, ... up to --rays and print the table, as text "
                     "or csv")
@@ -369,7 +406,9 @@ std::function<int()> add_volume_command(CLI::App& app) {
     cmd->add_option("--threads", q.threads, "Worker threads (default: all cores)")
         ->check(in_range(1, limits::kMaxThreads));
     cmd->add_flag("--json", a->json, "Print the report as JSON on stdout");
-    cmd->add_flag("-q,--quiet", a->quiet, "No progress bar, no report (errors only)");
+    cmd->add_flag(
+        "-q,--quiet", a->quiet,
+        "No progress bar and no text report (--json and --convergence csv still print theirs)");
     return [a] { return run_volume(*a); };
 }
 

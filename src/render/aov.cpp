@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "core/parallel.h"
 #include "core/srgb.h"
@@ -57,12 +58,14 @@ RenderResult render_aov(const Scene& scene, const RenderOptions& options, Aov ao
     // Depths and counts are normalised by the image's largest, so they are kept raw first.
     std::vector<double> raw(static_cast<size_t>(region.pixels()), 0.0);
     std::vector<CrossingList> scratch(static_cast<size_t>(result.threads));
+    std::vector<std::uint64_t> cast(static_cast<size_t>(result.threads), 0);  // per worker
     auto start = std::chrono::steady_clock::now();
     parallel_for(
         static_cast<size_t>(region.height()), options.threads,
         [&](size_t row, int worker) {
             if (options.cancel && options.cancel->load(std::memory_order_relaxed)) return;
             int y = region.y0 + static_cast<int>(row);
+            cast[static_cast<size_t>(worker)] += static_cast<std::uint64_t>(region.width());
             for (int x = region.x0; x < region.x1; ++x) {
                 Ray ray = camera_ray(rig, x + 0.5, y + 0.5);
                 size_t i =
@@ -111,6 +114,7 @@ RenderResult render_aov(const Scene& scene, const RenderOptions& options, Aov ao
                 result.image.set(x, y, display(Color{f}));
             }
     }
+    for (std::uint64_t n : cast) result.counts.camera += n;
     result.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.cancelled = options.cancel && options.cancel->load();

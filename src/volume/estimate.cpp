@@ -240,25 +240,33 @@ std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const
     return add_ray(solids, o, ray, s.crossings, weight, parallel, sign, s, row);
 }
 
-/// "'lens'", or "the sphere defined at a.scene:3:1" for an unnamed one.
+/// "'lens'", or "the sphere" for an unnamed one: the error is placed at its statement.
 std::string describe_solid(const MeasuredSolids& solids, int prim) {
     if (prim < 0) return "a solid";
     const Primitive& p = solids.scene.primitives[static_cast<size_t>(prim)];
     if (!p.name.empty()) return fmt::format("'{}'", p.name);
-    return fmt::format("the {} defined at {}", shape_name(p.shape), to_string(p.loc));
+    return fmt::format("the {}", shape_name(p.shape));
+}
+
+/// Bad input about a solid, at the statement that made it ("a.scene:3:1: error: ...").
+InputError solid_error(const MeasuredSolids& solids, int prim, const std::string& message) {
+    if (prim < 0) return InputError(message);
+    return InputError(solids.scene.primitives[static_cast<size_t>(prim)].loc, message);
 }
 
 [[noreturn]] void throw_problem(const MeasuredSolids& solids, Problem p, int prim) {
     std::string name = describe_solid(solids, prim);
     if (p == Problem::eye_inside)
-        throw InputError(fmt::format(
-            "the camera is inside {}: central projection needs the eye outside every solid "
-            "(move the camera out, or use --projection parallel)",
-            name));
-    throw InputError(fmt::format(
-        "{} lies behind the camera: central projection sees only what is in front of the eye "
-        "(turn the camera, or use --projection parallel)",
-        name));
+        throw solid_error(
+            solids, prim,
+            fmt::format("the camera is inside {}: central projection needs the eye outside every "
+                        "solid (move the camera out, or use --projection parallel)",
+                        name));
+    throw solid_error(
+        solids, prim,
+        fmt::format("{} lies behind the camera: central projection sees only what is in front "
+                    "of the eye (turn the camera, or use --projection parallel)",
+                    name));
 }
 
 }  // namespace
@@ -283,11 +291,17 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
         for (const Ray& ray : lattice.border_rays()) {
             all_crossings(solids.scene, &solids.bvh, ray, crossings);
             if (crossings.empty()) continue;
-            std::string name = describe_solid(solids, crossings[0].prim);
-            throw InputError(fmt::format(
-                "{} is not wholly inside the view: a ray on the border of the {} meets it (widen "
-                "the view with --margin, or let strahl fit it by leaving out --camera scene)",
-                name, parallel ? "window" : "image"));
+            const int prim = crossings[0].prim;
+            const char* hint =
+                view.scene_camera
+                    ? "widen the camera's view or move it back, or let strahl fit a view by "
+                      "leaving out --camera scene"
+                    : "widen the view with --margin";
+            throw solid_error(
+                solids, prim,
+                fmt::format("{} is not wholly inside the view: a ray on the border "
+                            "of the {} meets it ({})",
+                            describe_solid(solids, prim), parallel ? "window" : "image", hint));
         }
     }
 

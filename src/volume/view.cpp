@@ -141,6 +141,7 @@ VolumeView scene_camera_view(const Camera& camera, int width, int height) {
     v.up = rig.up;
     v.half_width = rig.half_width;
     v.half_height = rig.half_height;
+    v.scene_camera = true;
     return v;
 }
 

@@ -26,6 +26,9 @@ struct VolumeView {
     Vec3 up{0.0, 1.0, 0.0};
     double half_width = 1.0;
     double half_height = 1.0;
+    /// The scene's camera (scene_camera_view) rather than a view fitted around the solids: what
+    /// a user changes when a solid does not fit in it.
+    bool scene_camera = false;
 };
 
 /// The default direction the solids are seen from: oblique to every axis, so no face of an
