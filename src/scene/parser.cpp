@@ -50,9 +50,20 @@ private:
                     throw InputError(t.loc, "expected '}' to close '" + open->name +
                                                 "' opened at " + line_col(open->loc) +
                                                 ", found end of file");
-                default:
-                    throw InputError(
-                        t.loc, "expected a statement or parameter name, found " + describe(t));
+                default: {
+                    std::string message =
+                        "expected a statement or parameter name, found " + describe(t);
+                    // At the top level, where every item is a statement, `sphere 5 {` parses
+                    // as a parameter with a value: the label was meant.
+                    const auto* param =
+                        result.empty() ? nullptr : std::get_if<syntax::Param>(&result.back());
+                    if (!open && t.kind == TokenKind::open_brace && param &&
+                        param->values.size() == 1 &&
+                        param->values[0].kind == syntax::Value::Kind::number)
+                        message += " (a label is a string: " + param->name + " \"" +
+                                   param->values[0].text + "\" { ... })";
+                    throw InputError(t.loc, message);
+                }
             }
         }
     }
