@@ -8,6 +8,7 @@
 
 #include "accel/bvh.h"
 #include "render/intersect.h"
+#include "render/surface.h"
 #include "render/whitted.h"
 #include "scene_building.h"
 
@@ -253,6 +254,33 @@ TEST_CASE("shading: a glass ball splits light by Fresnel", "[shading]") {
         CHECK(counts.reflection == 1);
         CHECK(counts.refraction == 0);
     }
+}
+
+TEST_CASE("shading: a smooth normal turned away from the ray gives way to the face's",
+          "[shading]") {
+    // The face's normal is -z, towards the ray; the vertex normals lean so far to +y that the
+    // ray sees their back. Shaded with them, Fresnel's cosine was negative: 4.4 times the sky
+    // reflected, no refracted ray.
+    Scene s = empty_scene();
+    s.image.background = Color{1.0};
+    Material glass = matte(Color{1.0}, 0.0);
+    glass.transparency = 1.0;
+    glass.ior = 1.5;
+    Triangle t{Vec3{-2.0, -2.0, 0.0}, Vec3{0.0, 2.0, 0.0}, Vec3{2.0, -2.0, 0.0}};
+    t.n0 = t.n1 = t.n2 = glm::normalize(Vec3{0.0, 1.0, -0.1});
+    t.has_normals = true;
+    add_shape(s, t, add_material(s, glass));
+    const Ray ray{Vec3{0.0, -0.5, -1.0}, Vec3{0.0, 0.5, 1.0}};
+    auto hit = closest_hit(s, nullptr, ray, Range::forward());
+    REQUIRE(hit);
+    SurfacePoint sp = surface_point(s, ray, *hit);
+    CHECK(glm::dot(ray.dir, sp.shading) < 0.0);
+    CHECK(sp.shading == sp.facing);
+    // Everything seen is sky, split between the reflected and the refracted ray: 1 in all.
+    RayCounts counts;
+    CHECK(near(shade(s, ray, counts), Color{1.0}));
+    CHECK(counts.reflection == 1);
+    CHECK(counts.refraction == 1);
 }
 
 TEST_CASE("shading: the Phong highlight peaks in the mirror direction", "[shading]") {

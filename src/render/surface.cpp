@@ -14,6 +14,11 @@ SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
     sp.facing = sp.front_face ? sp.normal : -sp.normal;
     Vec3 smooth = shading_normal(prim.shape, sp.point, sp.normal, hit.element);
     sp.shading = sp.front_face ? smooth : -smooth;
+    // An interpolated normal can turn away from the ray near a smooth mesh's outline, where
+    // the eye sees the face but not its shading normal's side: there it would mirror the
+    // reflection into the surface, make Fresnel's cosine negative (a reflectance of 4) and
+    // refract back out. The face's own normal is used instead.
+    if (glm::dot(ray.dir, sp.shading) >= 0.0) sp.shading = sp.facing;
     return sp;
 }
 

@@ -9,10 +9,12 @@
 namespace strahl {
 
 struct SurfacePoint {
-    Vec3 point{0.0};    ///< on the surface (re-projected, so its error is relative to |point|)
-    Vec3 normal{0.0};   ///< outward unit normal of the solid
-    Vec3 facing{0.0};   ///< the normal turned to face the incoming ray
-    Vec3 shading{0.0};  ///< the normal to shade with (interpolated for smooth triangles), facing
+    Vec3 point{0.0};   ///< on the surface (re-projected, so its error is relative to |point|)
+    Vec3 normal{0.0};  ///< outward unit normal of the solid
+    Vec3 facing{0.0};  ///< the normal turned to face the incoming ray
+    /// The normal to shade with: interpolated for smooth triangles, facing the incoming ray
+    /// (where the interpolation turns away from it, `facing`).
+    Vec3 shading{0.0};
     bool front_face = true;  ///< the ray arrived from outside (against the outward normal)
     int prim = -1;
     int material = 0;
