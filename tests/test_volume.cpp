@@ -14,6 +14,8 @@
 #include "mesh/generate.h"
 #include "mesh/mesh_analysis.h"
 #include "mesh/write_mesh.h"
+#include "render/intersect.h"
+#include "render/surface.h"
 #include "scene/load.h"
 #include "volume/estimate.h"
 #include "volume/measure.h"
@@ -386,6 +388,10 @@ TEST_CASE("volume: adaptive refinement casts rays where the surface is", "[volum
     CHECK(a.rays < p.rays / 4);
     double exact = 2.0 * kPi;
     CHECK(std::abs(rel(a.volume, exact)) < std::abs(rel(p.volume, exact)));
+    // Its error bar cannot see the refinement's bias, and the report says so.
+    REQUIRE(a.notes.size() == 1);
+    CHECK_THAT(a.notes[0], Catch::Contains("with --adaptive the error bar"));
+    CHECK(p.notes.empty());
 }
 
 TEST_CASE("volume: several views, and the convergence table", "[volume]") {
@@ -398,6 +404,18 @@ TEST_CASE("volume: several views, and the convergence table", "[volume]") {
     REQUIRE(r.views.size() == 5);
     for (const ViewResult& v : r.views) CHECK(std::abs(rel(v.volume, kPi * 0.25)) <= 1e-3);
     CHECK(r.error_method.find("5 views") != std::string::npos);
+
+    // A sphere looks the same from every view: only the lattices' own shifts tell the views'
+    // estimates apart, which the error bar counts as independent.
+    VolumeRequest round;
+    round.views = 4;
+    round.rays = 128;
+    VolumeReport s = measure("sphere { center 0 0 0  radius 1  material \"m\" }", round);
+    REQUIRE(s.views.size() == 4);
+    for (size_t i = 1; i < s.views.size(); ++i) {
+        CHECK(s.views[i].volume != s.views[0].volume);
+        CHECK(std::abs(rel(s.views[i].volume, 4.0 / 3.0 * kPi)) <= 1e-3);
+    }
 
     VolumeRequest conv;
     conv.rays = 512;
@@ -475,6 +493,25 @@ TEST_CASE("volume: meshes, with the divergence theorem beside the ray cast", "[v
         CHECK(std::abs(r.volume - 1.0) <= 1e-5);
         CHECK(std::abs(r.centroid->x -
                        (5.0 + std::cos(kPi / 6) * 1.0 + std::sin(kPi / 6) * 0.25)) <= 1e-4);
+    }
+    SECTION("a mirrored mesh keeps its outside out") {
+        // scale -1 turns counter-clockwise corners clockwise; unmended, every face would face
+        // inwards: the divergence theorem gave -1 and the counted volume 0.
+        write("cube.stl", make_cube_mesh(Vec3{0.0}, Vec3{1.0}));
+        std::string scene = (dir / "mirrored.scene").string();
+        std::ofstream(scene) << "material \"m\" { color 1 1 1 }\n"
+                                "mesh { file \"cube.stl\"  scale -1 2 1  material \"m\" }\n";
+        Scene s = load_scene(scene, nullptr, false);
+        VolumeReport r = measure_volume(s, VolumeRequest{});
+        CHECK(std::abs(r.volume - 2.0) <= 1e-5);
+        REQUIRE(r.meshes.size() == 1);
+        CHECK(r.meshes[0].divergence_volume == Approx(2.0).epsilon(1e-12));
+        CHECK(r.meshes[0].inconsistent_edges == 0);
+        // A ray from outside meets it from outside.
+        Ray ray{Vec3{-0.5, 1.0, -5.0}, Vec3{0.0, 0.0, 1.0}};
+        auto hit = closest_hit(s, nullptr, ray, Range::forward());
+        REQUIRE(hit);
+        CHECK(surface_point(s, ray, *hit).front_face);
     }
     fs::remove_all(dir);
 }

@@ -129,7 +129,8 @@ void print_text(const RayArgs& a, const Scene& scene, const RayPath& p,
     fmt::print("  parallel      inside length {}: the ray adds {} x its cell's area\n",
                num(p.inside_length), num(p.inside_length));
     fmt::print(
-        "  central       eye at the origin: sum of (d_exit^3 - d_enter^3)/3 = {}: the ray adds "
+        "  central       eye at the ray's origin: sum of (d_exit^3 - d_enter^3)/3 = {}: the ray "
+        "adds "
         "that x its pixel's solid angle\n",
         num(p.central_factor));
     fmt::print("shading (Whitted, depth limit {})\n", scene.image.max_depth);

@@ -383,10 +383,10 @@ std::function<int()> add_volume_command(CLI::App& app) {
                "Fitted views: the window's size over that of the solids' projected bounding box "
                "(default 1.05)")
             ->check(in_range(1.0, 100.0));
-    a->distance_flag =
-        cmd->add_option("--distance", q.distance,
-                        "Fitted central views: camera distance in bounding radii (default 3)")
-            ->check(in_range(1.01, 1000.0));
+    a->distance_flag = cmd->add_option("--distance", q.distance,
+                                       "Fitted central views: camera distance in half-diagonals of "
+                                       "the solids' box (default 3)")
+                           ->check(in_range(1.01, 1000.0));
     cmd->add_option("--convergence", a->convergence,
                     "Also estimate at N = 16, 32, ... up to --rays and print the table, as text "
                     "or csv")

@@ -39,7 +39,7 @@ struct RayPath {
     /// Parallel projection: the inside length (scene units); times the ray's cell area it is
     /// the ray's volume.
     double inside_length = 0.0;
-    /// Central projection with the eye at the origin: Σ (d₁³ − d₀³)/3 over the inside
+    /// Central projection with the eye at the ray's origin: Σ (d₁³ − d₀³)/3 over the inside
     /// segments; times the ray's solid angle ω it is the ray's volume.
     double central_factor = 0.0;
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include "mesh/read_mesh.h"
 #include "mesh/weld.h"
@@ -65,6 +66,10 @@ void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement) {
         for (Vec3& p : mesh.positions) p = a.point(p);
         Mat3 normal_map = glm::transpose(glm::inverse(a.linear));
         for (Vec3& n : mesh.normals) n = glm::normalize(normal_map * n);
+        // A mirroring transform (determinant < 0) turns counter-clockwise corners clockwise,
+        // and with them every face normal inwards: the corners are put back in outward order.
+        if (glm::determinant(a.linear) < 0.0)
+            for (auto& t : mesh.triangles) std::swap(t[1], t[2]);
     }
     std::vector<std::array<Vec3, 3>> corner_normals;
     if (placement.smooth_degrees) corner_normals = smooth_normals(mesh, *placement.smooth_degrees);

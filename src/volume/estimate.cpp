@@ -405,22 +405,26 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
     return e;
 }
 
-void replica_placement(int replica, LatticeKind kind, double& angle, Vec2& offset) {
+void replica_placement(int view, int replica, LatticeKind kind, double& angle, Vec2& offset) {
     // 0.309 rad and (√2 − 1, √3 − 1): irrational, so no row of the lattice lines up with a
-    // straight edge (docs/volume.md). Replica r > 0 adds a pseudo-random shift (a fixed
-    // splitmix64 stream, so runs repeat): independent, uniform shifts make the replicas
-    // independent estimates, whose spread is an honest error bar. Evenly spread shifts would
-    // not be: together they form a finer lattice, whose error is far below their spread.
+    // straight edge (docs/volume.md). Other lattices add a pseudo-random shift (a fixed
+    // splitmix64 stream per view and replica, so runs repeat): independent, uniform shifts make
+    // the lattices independent estimates, whose spread is an honest error bar. Evenly spread
+    // shifts would not be: together they form a finer lattice, whose error is far below their
+    // spread. Each view has its own stream: a solid that looks the same from two views (a
+    // sphere) would otherwise give the same estimates twice, counted as independent.
     const bool rotated = kind == LatticeKind::rotated;
     angle = rotated ? 0.309 : 0.0;
-    auto next = [state = 0x5eed0000ull + static_cast<std::uint64_t>(replica)]() mutable {
+    const bool shifted = view > 0 || replica > 0;
+    auto next = [state = 0x5eed0000ull + static_cast<std::uint64_t>(replica) +
+                         (static_cast<std::uint64_t>(view) << 32)]() mutable {
         std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
         return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
     };
-    double u = replica > 0 ? next() : 0.0;
-    double v = replica > 0 ? next() : 0.0;
+    double u = shifted ? next() : 0.0;
+    double v = shifted ? next() : 0.0;
     offset.x = std::fmod((rotated ? std::sqrt(2.0) - 1.0 : 0.5) + u, 1.0);
     offset.y = std::fmod((rotated ? std::sqrt(3.0) - 1.0 : 0.5) + v, 1.0);
 }

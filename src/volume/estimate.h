@@ -67,9 +67,9 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
 /// the textbook grid, kept to show why it is not the default.
 enum class LatticeKind { rotated, aligned };
 
-/// The lattice placement of replica r (0, 1, ...): for rotated lattices the fixed irrational
-/// rotation and shift of the study, for aligned ones cell centres; replicas after the first add
-/// independent uniform shifts.
-void replica_placement(int replica, LatticeKind kind, double& angle, Vec2& offset);
+/// The lattice placement of replica r (0, 1, ...) of view v (0, 1, ...): for rotated lattices
+/// the fixed irrational rotation and shift of the study, for aligned ones cell centres; every
+/// lattice but the first of the first view adds an independent uniform shift, its own.
+void replica_placement(int view, int replica, LatticeKind kind, double& angle, Vec2& offset);
 
 }  // namespace strahl

@@ -116,7 +116,7 @@ public:
                 o.split = req_.split;
                 o.threads = req_.threads;
                 o.cancel = req_.cancel;
-                replica_placement(r, req_.lattice, o.angle, o.offset);
+                replica_placement(static_cast<int>(v), r, req_.lattice, o.angle, o.offset);
                 int unit = done_++;
                 if (req_.on_progress)
                     o.on_progress = [this, unit](double f) {
@@ -254,6 +254,11 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.reference = report.volume;
         report.reference_source = fmt::format("the estimate at N = {}", req.rays);
     }
+    if (req.adaptive)
+        report.notes.push_back(
+            "with --adaptive the error bar is the lattices' spread, and they share the bias "
+            "refinement brings to smooth outlines: it can be off by orders of magnitude either "
+            "way (docs/volume.md, section 6)");
     report.open_rays = top.open_rays;
     if (top.open_rays > 0)
         report.notes.push_back(fmt::format(

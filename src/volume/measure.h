@@ -28,7 +28,7 @@ struct VolumeRequest {
     bool adaptive = false;
     int split = 4;
     double margin = 1.05;         ///< fitted window over the solids' projected box
-    double distance = 3.0;        ///< central: eye distance in bounding radii
+    double distance = 3.0;        ///< central: eye distance in half-diagonals of the solids' box
     bool convergence = false;     ///< also estimate at N = 16, 32, ... up to `rays`
     std::optional<double> exact;  ///< the true volume, if the user knows it
     int map_size = 0;             ///< > 0: a thickness map this wide of the first view
