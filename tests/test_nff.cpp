@@ -276,6 +276,24 @@ TEST_CASE("nff: polygons become triangles or polygons", "[nff]") {
         CHECK_THAT(distance(second.n1, glm::normalize(Vec3{0.0, 1.0, 1.0})),
                    WithinAbs(0.0, kExact));
     }
+    SECTION("a concave pp keeps its notch, as the same outline as a p does") {
+        // A U: fanned from its first corner, the triangles covered the notch between the arms.
+        const std::string u =
+            "-3 -3 0 0 0 1\n3 -3 0 0 0 1\n3 3 0 0 0 1\n1 3 0 0 0 1\n"
+            "1 0 0 0 0 1\n-1 0 0 0 0 1\n-1 3 0 0 0 1\n-3 3 0 0 0 1\n";
+        Scene s = read(kView + "pp 8\n" + u);
+        REQUIRE(count_of<Triangle>(s) == 6);
+        auto hits = [&](double x, double y) {
+            Ray down{Vec3{x, y, 10.0}, Vec3{0.0, 0.0, -1.0}};
+            for (const Primitive& p : s.primitives)
+                if (first_hit(std::get<Triangle>(p.shape), down, Range::forward())) return true;
+            return false;
+        };
+        CHECK_FALSE(hits(0.0, 1.5));  // the notch
+        CHECK(hits(0.0, -1.5));       // the base
+        CHECK(hits(2.0, 2.0));        // an arm
+        CHECK(hits(-2.0, 2.0));
+    }
 }
 
 TEST_CASE("nff: degenerate polygons are skipped with one warning", "[nff]") {
@@ -299,6 +317,24 @@ TEST_CASE("nff: degenerate polygons are skipped with one warning", "[nff]") {
         REQUIRE(w.size() == 1);
         CHECK(w[0] == "t.nff:8:1: warning: skipped 1 degenerate polygon of zero area");
         CHECK_NOTHROW(read(kView + "p 3\n0 0 0\n1 1 1\n2 2 2\n"));
+    }
+    SECTION("a patch counts once, and one of zero area may have zero normals") {
+        // SPD skips what has no area before it looks at the normals.
+        std::vector<std::string> w;
+        Scene one = read(kView +
+                             "pp 4\n0 0 0 0 0 1\n1 0 0 0 0 1\n2 0 0 0 0 1\n3 0 0 0 0 1\n"
+                             "pp 3\n0 0 0 0 0 0\n0 0 0 0 0 0\n1 0 0 0 0 1\n"
+                             "pp 4\n0 0 0 0 0 1\n1 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 1\n",
+                         &w);
+        REQUIRE(w.size() == 1);
+        CHECK(w[0] ==
+              "t.nff:8:1: warning: skipped 2 degenerate polygons of zero area, the first "
+              "here");
+        // The third has an area: its sliver at the repeated corner is left out, not counted.
+        CHECK(count_of<Triangle>(one) == 1);
+        // With an area, a zero normal is an error, at the normal.
+        CHECK(read_error(kView + "pp 3\n0 0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n") ==
+              "t.nff:9:7: error: vertex normal is zero");
     }
     SECTION("no degenerate polygon, no warning") {
         std::vector<std::string> w;

@@ -1,6 +1,7 @@
 // Ray–polygon intersection: convex and concave outlines (an L, a star, a 144-vertex gear like
 // SPD's), the Newell normal's orientation, crossings by side, bounds, and rays through
 // vertices and edges.
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -338,4 +339,62 @@ TEST_CASE("polygon: rays through a slanted shared edge hit exactly one of the tw
     }
     CHECK(both == 0);
     CHECK(neither == 0);
+}
+
+TEST_CASE("polygon: triangulate covers a concave outline exactly, once", "[polygon]") {
+    // NFF's pp patches are polygons with normals, concave allowed, drawn as triangles: a fan
+    // fills the valleys. Every outline below, in three oblique planes: n - 2 triangles facing
+    // the outline's way, adding up to its area, and each point inside exactly one of them
+    // when it is inside the outline, none when it is outside.
+    const std::vector<Vec2> star = [] {
+        std::vector<Vec2> out;
+        for (int k = 0; k < 10; ++k) {
+            double r = k % 2 == 0 ? 1.0 : 0.4, a = kPi / 2 + k * kPi / 5;
+            out.push_back(Vec2{r * std::cos(a), r * std::sin(a)});
+        }
+        return out;
+    }();
+    const std::vector<Vec2> square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    std::mt19937_64 rng(3);
+    for (const std::vector<Vec2>* outline : {&kL, &star, &square}) {
+        const std::vector<Vec2> g = gear(0.8, 1.0);
+        for (const auto* xy : {outline, &g}) {
+            const Vec3 n = glm::normalize(Vec3{0.3, -0.9, 0.2});
+            const Vec3 uu = glm::normalize(glm::cross(n, Vec3{0.3, 0.5, 0.7}));
+            const Vec3 vv = glm::cross(n, uu);
+            const std::vector<Vec3> v = place(*xy, Vec3{1.0, 2.0, -3.0}, uu, vv);
+            const auto tris = triangulate(v);
+            REQUIRE(tris.size() == xy->size() - 2);
+            double area = 0.0;
+            for (const auto& [a, b, c] : tris) {
+                Vec3 cross = glm::cross(v[static_cast<size_t>(b)] - v[static_cast<size_t>(a)],
+                                        v[static_cast<size_t>(c)] - v[static_cast<size_t>(a)]);
+                CHECK(glm::dot(cross, n) > 0.0);
+                area += 0.5 * glm::length(cross);
+            }
+            CHECK_THAT(area, WithinAbs(polygon_area(v), 1e-12 * (1.0 + area)));
+            std::uniform_real_distribution<double> u(-3.2, 3.2);
+            for (int i = 0; i < 2000; ++i) {
+                Vec2 q{u(rng), u(rng)};
+                if (distance_to_outline(*xy, q) < kOutlineGap) continue;
+                int covering = 0;
+                for (const auto& [a, b, c] : tris) {
+                    const Vec2 pa = (*xy)[static_cast<size_t>(a)],
+                               pb = (*xy)[static_cast<size_t>(b)],
+                               pc = (*xy)[static_cast<size_t>(c)];
+                    auto side = [&](Vec2 p0, Vec2 p1) {
+                        return (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x);
+                    };
+                    covering += side(pa, pb) > 0 && side(pb, pc) > 0 && side(pc, pa) > 0 ? 1 : 0;
+                }
+                CAPTURE(q.x, q.y);
+                CHECK(covering == (winding(*xy, q) != 0 ? 1 : 0));
+            }
+        }
+    }
+    // A convex outline is cut into the fan from its first corner, as SPD's readers do.
+    const auto fan = triangulate(in_xy(square));
+    REQUIRE(fan.size() == 2);
+    CHECK(fan[0] == std::array<int, 3>{0, 1, 2});
+    CHECK(fan[1] == std::array<int, 3>{0, 2, 3});
 }

@@ -1,7 +1,9 @@
 // Ray–polygon intersection: the plane, then the even-odd rule in 2D.
 #include "geometry/polygon.h"
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 
 #include "core/numeric.h"
 
@@ -59,14 +61,65 @@ double polygon_area(const std::vector<Vec3>& vertices) {
     return vertices.size() < 3 ? 0.0 : 0.5 * glm::length(newell_normal(vertices));
 }
 
+/// The axis along which the outline's normal is largest: dropping it keeps the most of it.
+int dominant_axis(const Vec3& normal) {
+    Vec3 a = glm::abs(normal);
+    return a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+}
+
 Polygon make_polygon(std::vector<Vec3> vertices) {
     Polygon poly;
     poly.vertices = std::move(vertices);
     poly.normal = glm::normalize(newell_normal(poly.vertices));
-    Vec3 a = glm::abs(poly.normal);
-    poly.drop_axis = a.x > a.y ? (a.x > a.z ? 0 : 2) : (a.y > a.z ? 1 : 2);
+    poly.drop_axis = dominant_axis(poly.normal);
     for (const Vec3& v : poly.vertices) poly.projected.push_back(drop(v, poly.drop_axis));
     return poly;
+}
+
+std::vector<std::array<int, 3>> triangulate(const std::vector<Vec3>& vertices) {
+    std::vector<std::array<int, 3>> out;
+    const int n = static_cast<int>(vertices.size());
+    if (n < 3) return out;
+    const Vec3 normal = newell_normal(vertices);
+    const int axis = dominant_axis(normal);
+    // drop() keeps the other two axes in cyclic order, so the outline turns the way the
+    // dropped component of its normal points: counter-clockwise where it is positive.
+    const double turn = normal[axis] >= 0.0 ? 1.0 : -1.0;
+    std::vector<Vec2> p;
+    for (const Vec3& v : vertices) p.push_back(drop(v, axis));
+    auto left_of = [&](int a, int b, int q) {
+        return turn *
+               ((p[b].x - p[a].x) * (p[q].y - p[a].y) - (p[b].y - p[a].y) * (p[q].x - p[a].x));
+    };
+    std::vector<int> open(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) open[static_cast<size_t>(i)] = i;
+    // An ear: a corner that turns the outline's way with no other corner in or on its
+    // triangle. Cutting it off leaves a simple outline with one corner fewer. The search starts
+    // at the second corner, so a convex outline is cut into the fan from its first.
+    while (open.size() > 3) {
+        bool cut = false;
+        for (size_t j = 0; j < open.size() && !cut; ++j) {
+            const size_t k = (j + 1) % open.size();
+            const int a = open[(k + open.size() - 1) % open.size()];
+            const int b = open[k];
+            const int c = open[(k + 1) % open.size()];
+            if (left_of(a, b, c) <= 0.0) continue;
+            bool empty = true;
+            for (int q : open)
+                if (q != a && q != b && q != c && left_of(a, b, q) >= 0.0 &&
+                    left_of(b, c, q) >= 0.0 && left_of(c, a, q) >= 0.0) {
+                    empty = false;
+                    break;
+                }
+            if (!empty) continue;
+            out.push_back({a, b, c});
+            open.erase(open.begin() + static_cast<std::ptrdiff_t>(k));
+            cut = true;
+        }
+        if (!cut) break;  // no ear: the outline is degenerate or crosses itself
+    }
+    for (size_t k = 1; k + 1 < open.size(); ++k) out.push_back({open[0], open[k], open[k + 1]});
+    return out;
 }
 
 std::optional<Hit> first_hit(const Polygon& poly, const Ray& ray, Range range) {

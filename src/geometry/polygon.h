@@ -3,6 +3,7 @@
 // (counter-clockwise seen from the front, the right-hand rule).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct Polygon {
 Polygon make_polygon(std::vector<Vec3> vertices);
 /// The area of the outline's projection along its Newell normal (0: degenerate).
 double polygon_area(const std::vector<Vec3>& vertices);
+/// The outline cut into n − 2 triangles along its own diagonals (ear clipping, in the plane of
+/// its Newell normal), so that a concave outline is covered exactly: index triples into
+/// `vertices`, each in the outline's order (so facing its way). What is left of an outline
+/// with no ear (degenerate, or crossing itself) is fanned.
+std::vector<std::array<int, 3>> triangulate(const std::vector<Vec3>& vertices);
 
 std::optional<Hit> first_hit(const Polygon& poly, const Ray& ray, Range range);
 void crossings(const Polygon& poly, const Ray& line, CrossingList& out);

@@ -238,39 +238,42 @@ private:
         int n = count("the vertex count", 3, kMaxPolygonVertices);
         std::vector<Vec3> v(static_cast<size_t>(n));
         std::vector<Vec3> normals(patch ? static_cast<size_t>(n) : 0);
+        std::optional<SourceLoc> zero_normal;
         for (int i = 0; i < n; ++i) {
             v[static_cast<size_t>(i)] = vec3("a vertex coordinate");
             if (patch) {
                 const Token nt = peek();
                 Vec3 nv = vec3("a vertex normal");
-                if (glm::length(nv) == 0.0) throw InputError(nt.loc, "vertex normal is zero");
-                normals[static_cast<size_t>(i)] = glm::normalize(nv);
+                if (glm::length(nv) == 0.0 && !zero_normal) zero_normal = nt.loc;
+                normals[static_cast<size_t>(i)] = glm::length(nv) > 0.0 ? glm::normalize(nv) : nv;
             }
         }
-        if (n == 3 || patch) {
-            // A patch is smooth-shaded; more than 3 vertices are fanned into triangles.
-            for (int i = 1; i + 1 < n; ++i) {
-                Triangle tri;
-                tri.v0 = v[0];
-                tri.v1 = v[static_cast<size_t>(i)];
-                tri.v2 = v[static_cast<size_t>(i + 1)];
-                if (patch) {
-                    tri.n0 = normals[0];
-                    tri.n1 = normals[static_cast<size_t>(i)];
-                    tri.n2 = normals[static_cast<size_t>(i + 1)];
-                    tri.has_normals = true;
-                }
-                if (double_area(tri) > 0.0)
-                    add(tri, loc);
-                else
-                    skip(loc);
-            }
+        // SPD skips what has no area, whatever its normals; one such entity counts once.
+        if (!(polygon_area(v) > 0.0)) {
+            skip(loc);
             return;
         }
-        if (polygon_area(v) > 0.0)
+        if (zero_normal) throw InputError(*zero_normal, "vertex normal is zero");
+        if (n > 3 && !patch) {
             add(make_polygon(std::move(v)), loc);
-        else
-            skip(loc);
+            return;
+        }
+        // A triangle, or a patch (smooth-shaded): triangles cut along the outline's own
+        // diagonals, so a concave patch stays the shape it outlines. Slivers of a repeated
+        // vertex are left out.
+        for (const auto& [a, b, c] : triangulate(v)) {
+            Triangle tri;
+            tri.v0 = v[static_cast<size_t>(a)];
+            tri.v1 = v[static_cast<size_t>(b)];
+            tri.v2 = v[static_cast<size_t>(c)];
+            if (patch) {
+                tri.n0 = normals[static_cast<size_t>(a)];
+                tri.n1 = normals[static_cast<size_t>(b)];
+                tri.n2 = normals[static_cast<size_t>(c)];
+                tri.has_normals = true;
+            }
+            if (double_area(tri) > 0.0) add(tri, loc);
+        }
     }
 
     void skip(const SourceLoc& loc) {
