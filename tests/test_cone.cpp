@@ -72,6 +72,19 @@ TEST_CASE("cone: make_cone derives axis, height and slope", "[cone]") {
     CHECK(std::string(shape_name(Shape{c})) == "cone");
 }
 
+TEST_CASE("cone, capped: a thin disc is crossed, not touched", "[cone]") {
+    // Radii 200, height 1e-4: chords through both caps are about the height (the cylinder's
+    // case, through the cone's own code).
+    Cone disc = make_cone(Vec3{0.0}, 200.0, Vec3{0.0, 1e-4, 0.0}, 199.0, true);
+    Ray line{Vec3{0.0, 300.0, -300.0}, Vec3{0.0, -300.0, 300.0}};
+    CrossingList x;
+    crossings(disc, line, x);
+    REQUIRE(x.size() == 2);
+    CHECK(x[0].kind == CrossingKind::enter);
+    CHECK(x[1].kind == CrossingKind::exit);
+    CHECK(first_hit(disc, line, Range::forward()));
+}
+
 TEST_CASE("cone, capped: a ray across at a known height meets the radius there", "[cone]") {
     for (double h : {0.25, 1.0, 1.75}) {
         CAPTURE(h);

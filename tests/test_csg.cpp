@@ -11,6 +11,7 @@
 
 #include "geometry/shape.h"
 #include "random_geometry.h"
+#include "scene/load.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;
@@ -183,6 +184,28 @@ TEST_CASE("csg: coincident faces leave no pieces and no inner face", "[csg]") {
             pieces += x.size() == 2 ? 0 : 1;
         }
         CHECK(pieces == 0);
+    }
+    SECTION("the same, for lines from far away: a solid less a copy of itself is empty") {
+        // The copy's faces are found through a transform that rounds, and the crossings of a
+        // line 1e5 away carry rounding of the way it travelled, far above that of the points:
+        // measured against the points' size only, 1 in 12 of these lines kept slivers.
+        Scene scene = load_scene_from_string(
+            "difference { box { min -1 -1 -1  max 1 1 1 }\n"
+            "             box { min -1 -1 -1  max 1 1 1  rotate 1 2 3 40  rotate 1 2 3 -40 } }\n",
+            "copy.scene", nullptr, false);
+        const Shape& nothing = scene.primitives.at(0).shape;
+        std::mt19937_64 rng(5);
+        std::uniform_real_distribution<double> u(-0.9, 0.9);
+        for (double distance : {10.0, 1e3, 1e5}) {
+            int pieces = 0;
+            for (int i = 0; i < 500; ++i) {
+                const Vec3 to{u(rng), u(rng), u(rng)};
+                const Vec3 eye = distance * glm::normalize(Vec3{0.3, 0.4, -1.0});
+                pieces += along(nothing, Ray{eye, glm::normalize(to - eye)}).empty() ? 0 : 1;
+            }
+            CAPTURE(distance);
+            CHECK(pieces == 0);
+        }
     }
 }
 

@@ -217,6 +217,19 @@ TEST_CASE("cylinder, capped: a ray along an oblique axis from inside leaves by t
     }
 }
 
+TEST_CASE("cylinder, capped: a thin disc is crossed, not touched", "[cylinder]") {
+    // Radius 200, height 1e-4: a chord through both caps is about the height, which is under
+    // kTouchRel of the radius; measured against the radius, every such line was a touch and
+    // the disc had no inside (no image, no volume).
+    Cylinder disc = make_cylinder(Vec3{0.0}, Vec3{0.0, 1e-4, 0.0}, 200.0, CylinderKind::capped);
+    Ray line{Vec3{0.0, 300.0, -300.0}, Vec3{0.0, -300.0, 300.0}};
+    CrossingList x = crossings_of(disc, line);
+    REQUIRE(x.size() == 2);
+    CHECK(x[0].kind == CrossingKind::enter);
+    CHECK(x[1].kind == CrossingKind::exit);
+    CHECK(first_hit(disc, line, Range::forward()));
+}
+
 TEST_CASE("cylinder, capped: a line grazing the side is one touch", "[cylinder]") {
     // x = 1 is tangent to the unit cylinder along the line (1, y, z); at z = 1 it is in the side.
     Ray line{Vec3{1.0, -5.0, 1.0}, Vec3{0.0, 1.0, 0.0}};

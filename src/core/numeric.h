@@ -62,7 +62,8 @@ inline constexpr double kCheckerNudge = 1e-6;
 inline constexpr double kSameCrossingRel = 1e-10;
 
 /// Crossings of two CSG leaves closer than this along the line, relative to the scene-scale
-/// magnitude (1 + max|p|) of the point (as kOffsetRel), are one place where both surfaces meet:
+/// magnitude (1 + max|p|) of the point (as kOffsetRel) or to the way the line travelled to it
+/// (|t·d|, for a line from far away), whichever is larger, are one place where both surfaces meet:
 /// a face shared by two boxes, a sphere's cap cut flush by a plane. Computed by different
 /// formulas, such crossings differ by a few ulps of the coordinates; taken together they leave
 /// no sliver of zero length and no inner face. Well below kOffsetRel, so a ray leaving a CSG

@@ -114,8 +114,11 @@ bool capped_chord(const Cone& cone, const Ray& ray, Chord& out) {
     out = {lo, hi, plo, phi, false};
     // A double root is a tangent only when a > 0; with a < 0 it is the apex of a line steeper
     // than the side, which passes into the solid there.
-    out.touch = (r.touch && has_roots && f.a > 0.0 && plo == Part::surface) ||
-                (hi - lo) * glm::length(ray.dir) <= kTouchRel * size_of(cone);
+    // The chord's length against the smaller of the size and the height: a thin disc's
+    // chords are about its height (as the cylinder's and the box's).
+    out.touch =
+        (r.touch && has_roots && f.a > 0.0 && plo == Part::surface) ||
+        (hi - lo) * glm::length(ray.dir) <= kTouchRel * std::min(size_of(cone), cone.height);
     return true;
 }
 

@@ -88,7 +88,9 @@ void walk(const CsgTree& tree, const Ray& line, Emit&& emit) {
     auto same_place = [&](double a, double b) {
         if (a == b) return true;  // also both -inf or both +inf
         if (!std::isfinite(a) || !std::isfinite(b)) return false;
-        return (b - a) * len <= kCoincidentRel * (1.0 + max_abs_component(line.at(b)));
+        // Each leaf's t carries rounding of the way travelled as well as of the point's size.
+        return (b - a) * len <=
+               kCoincidentRel * (1.0 + std::max(max_abs_component(line.at(b)), std::abs(b) * len));
     };
 
     const CrossingList& ev = s.events;

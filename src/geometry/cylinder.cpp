@@ -3,6 +3,7 @@
 // docs/math.md; its worked example is a test.
 #include "geometry/cylinder.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/numeric.h"
@@ -84,9 +85,11 @@ bool capped_chord(const Cylinder& c, const Ray& ray, Chord& out) {
     out.t_out = side.t_out <= slab.t_out ? side.t_out : slab.t_out;
     out.part_out = side.t_out <= slab.t_out ? side.part_out : slab.part_out;
     if (out.t_in > out.t_out) return false;
-    // A tangent to the side, or a line through the rim, leaves a chord of (almost) no length.
+    // A tangent to the side, or a line through the rim, leaves a chord of (almost) no length:
+    // measured against the smaller of the radius and the height, so that a thin disc, whose
+    // chords are about its height, keeps its inside.
     double chord = (out.t_out - out.t_in) * glm::length(ray.dir);
-    out.touch = side.touch || chord <= kTouchRel * c.radius;
+    out.touch = side.touch || chord <= kTouchRel * std::min(c.radius, c.height);
     return true;
 }
 
