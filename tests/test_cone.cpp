@@ -72,6 +72,28 @@ TEST_CASE("cone: make_cone derives axis, height and slope", "[cone]") {
     CHECK(std::string(shape_name(Shape{c})) == "cone");
 }
 
+TEST_CASE("cone: lines from far away keep their precision", "[cone]") {
+    // A frustum of radii 2 and 1 over the height 1; the line y = 0.5, z = 0.3 along +x from
+    // x = -D meets its side where the radius is 1.5: at t = D -+ sqrt(1.5² - 0.3²). Solved from
+    // the far origin, the quadratic's terms cancelled: at D = 1e8 the error was 0.06.
+    for (bool capped : {true, false}) {
+        const Cone c = make_cone(Vec3{0.0}, 2.0, Vec3{0.0, 1.0, 0.0}, 1.0, capped);
+        const double half = std::sqrt(1.5 * 1.5 - 0.3 * 0.3);
+        for (double d : {1e2, 1e4, 1e6, 1e8}) {
+            CAPTURE(capped, d);
+            const Ray line{Vec3{-d, 0.5, 0.3}, Vec3{1.0, 0.0, 0.0}};
+            CrossingList x = crossings_of(c, line);
+            REQUIRE(x.size() == 2);
+            const double tolerance = 4e-16 * d + 1e-13;  // the rounding of the start, x = -d
+            CHECK_THAT(x[0].t, WithinAbs(d - half, tolerance));
+            CHECK_THAT(x[1].t, WithinAbs(d + half, tolerance));
+            auto hit = first_hit(c, line, Range::forward());
+            REQUIRE(hit);
+            CHECK_THAT(hit->t, WithinAbs(d - half, tolerance));
+        }
+    }
+}
+
 TEST_CASE("cone, capped: a thin disc is crossed, not touched", "[cone]") {
     // Radii 200, height 1e-4: chords through both caps are about the height (the cylinder's
     // case, through the cone's own code).

@@ -38,7 +38,7 @@ double size_of(const Cone& c) {
 }
 
 /// The roots of q, stable form; false if q has none. A root pair closer than kTouchRel of the
-/// cone's size is a tangent (touch).
+/// cone's size, real or (by rounding) complex, is a tangent (touch).
 struct Roots {
     double t0, t1;
     bool touch;
@@ -53,8 +53,14 @@ bool roots(const Cone& cone, const Frame& f, const Ray& ray, Roots& out) {
         out = {t, t, false};
         return true;
     }
+    // The roots are t = (-b ± √disc) / a, half a chord of √disc / |a| apart. A pair closer than
+    // the touch tolerance is a tangent whether rounding left it just real or just complex.
     double disc = f.b * f.b - f.a * f.c;
-    if (disc < 0.0) return false;
+    const double touch_half = 0.5 * kTouchRel * size_of(cone) / std::sqrt(dd);
+    if (disc < 0.0) {
+        if (-disc > (f.a * touch_half) * (f.a * touch_half)) return false;
+        disc = 0.0;
+    }
     double root = std::sqrt(disc);
     double q = -(f.b + std::copysign(root, f.b));
     double t0 = q / f.a;
@@ -127,6 +133,25 @@ bool within_height(const Cone& cone, const Frame& f, double t) {
     return h >= 0.0 && h <= cone.height;
 }
 
+/// How far along the line to start solving: at its point nearest the cone's middle. From far
+/// away the quadratic's terms nearly cancel (b² ≈ ac), and its roots lose about ε·t² (a ray
+/// from 1e8 away missed its crossing by 0.06; docs/math.md §1); from near the cone they keep
+/// the precision of the sphere's and the cylinder's closest-approach forms.
+double near_start(const Cone& cone, const Ray& ray) {
+    const double dd = glm::dot(ray.dir, ray.dir);
+    if (!(dd > 0.0)) return 0.0;
+    return glm::dot(0.5 * (cone.base + cone.top) - ray.origin, ray.dir) / dd;
+}
+
+/// The closed frustum's chord along `ray`, solved from near_start.
+bool capped_chord_from_near(const Cone& cone, const Ray& ray, Chord& out) {
+    const double s = near_start(cone, ray);
+    if (!capped_chord(cone, Ray{ray.at(s), ray.dir}, out)) return false;
+    out.t_in += s;
+    out.t_out += s;
+    return true;
+}
+
 }  // namespace
 
 Cone make_cone(const Vec3& base, double base_radius, const Vec3& top, double top_radius,
@@ -146,32 +171,38 @@ Cone make_cone(const Vec3& base, double base_radius, const Vec3& top, double top
 std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range) {
     if (c.capped) {
         Chord chord;
-        if (!capped_chord(c, ray, chord)) return std::nullopt;
+        if (!capped_chord_from_near(c, ray, chord)) return std::nullopt;
         return chord_hit(chord, range);
     }
-    Frame f = frame(c, ray);
+    const double s = near_start(c, ray);
+    const Ray near{ray.at(s), ray.dir};
+    Frame f = frame(c, near);
     Roots r;
-    if (!roots(c, f, ray, r) || r.touch) return std::nullopt;
+    if (!roots(c, f, near, r) || r.touch) return std::nullopt;
     for (double t : {r.t0, r.t1})
-        if (range.surrounds(t) && within_height(c, f, t)) return Hit{t, -1, Part::surface};
+        if (range.surrounds(t + s) && within_height(c, f, t)) return Hit{t + s, -1, Part::surface};
     return std::nullopt;
 }
 
 void crossings(const Cone& c, const Ray& line, CrossingList& out) {
     if (c.capped) {
         Chord chord;
-        if (capped_chord(c, line, chord)) append_chord(chord, out);
+        if (capped_chord_from_near(c, line, chord)) append_chord(chord, out);
         return;
     }
-    Frame f = frame(c, line);
+    const double s = near_start(c, line);
+    const Ray near{line.at(s), line.dir};
+    Frame f = frame(c, near);
     Roots r;
-    if (!roots(c, f, line, r)) return;
+    if (!roots(c, f, near, r)) return;
     if (r.touch) {
-        if (within_height(c, f, r.t0)) out.push_back({r.t0, CrossingKind::touch, Part::surface});
+        if (within_height(c, f, r.t0))
+            out.push_back({r.t0 + s, CrossingKind::touch, Part::surface});
         return;
     }
-    for (double t : {r.t0, r.t1}) {
-        if (!within_height(c, f, t)) continue;
+    for (double t_near : {r.t0, r.t1}) {
+        if (!within_height(c, f, t_near)) continue;
+        const double t = t_near + s;
         Vec3 point, normal;
         surface_at(c, line.at(t), Part::surface, point, normal);
         bool entering = glm::dot(line.dir, normal) < 0.0;
