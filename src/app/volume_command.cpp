@@ -269,9 +269,6 @@ int run_volume(VolumeArgs& a) {
                         "--rays {} with it",
                         limits::kMaxAdaptiveRays));
 
-    // CLI11's ranges let NaN through (every comparison with it is false).
-    if (!std::isfinite(q.margin) || !std::isfinite(q.distance))
-        throw InputError("--margin and --distance must be finite numbers");
     if (a.exact && !(std::isfinite(*a.exact) && *a.exact > 0.0))
         throw InputError(fmt::format("--exact must be a positive volume, got {}", *a.exact));
     if (!a.map.empty()) {
