@@ -17,6 +17,34 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A fenced code block of a Markdown page: the "## " heading of the section it is in, the line
+/// number of its first row, and its rows.
+struct CodeBlock {
+    std::string section;
+    int first_line = 0;
+    std::vector<std::string> rows;
+};
+
+std::vector<CodeBlock> code_blocks(const fs::path& page) {
+    std::vector<CodeBlock> blocks;
+    std::ifstream in(page);
+    std::string section;
+    bool inside = false;
+    int number = 0;
+    for (std::string line; std::getline(in, line);) {
+        ++number;
+        if (line.rfind("```", 0) == 0) {
+            inside = !inside;
+            if (inside) blocks.push_back({section, number + 1, {}});
+        } else if (inside) {
+            blocks.back().rows.push_back(line);
+        } else if (line.rfind("## ", 0) == 0) {
+            section = line;
+        }
+    }
+    return blocks;
+}
+
 struct Transcript {
     std::string where;    ///< file:line of the command
     std::string command;  ///< after "$ strahl "
@@ -25,21 +53,18 @@ struct Transcript {
 
 std::vector<Transcript> transcripts_in(const fs::path& file) {
     std::vector<Transcript> found;
-    std::ifstream in(file);
-    bool in_block = false;
-    Transcript* open = nullptr;
-    int number = 0;
-    for (std::string line; std::getline(in, line);) {
-        ++number;
-        if (line.rfind("```", 0) == 0) {
-            in_block = !in_block;
-            open = nullptr;
-        } else if (in_block && line.rfind("$ strahl ", 0) == 0) {
-            found.push_back(
-                {file.filename().string() + ":" + std::to_string(number), line.substr(9), ""});
-            open = &found.back();
-        } else if (open) {
-            open->output += line + "\n";
+    for (const CodeBlock& block : code_blocks(file)) {
+        Transcript* open = nullptr;
+        for (size_t k = 0; k < block.rows.size(); ++k) {
+            const std::string& row = block.rows[k];
+            if (row.rfind("$ strahl ", 0) == 0) {
+                found.push_back({file.filename().string() + ":" +
+                                     std::to_string(block.first_line + static_cast<int>(k)),
+                                 row.substr(9), ""});
+                open = &found.back();
+            } else if (open) {
+                open->output += row + "\n";
+            }
         }
     }
     return found;
@@ -67,19 +92,12 @@ TEST_CASE("docs: every strahl transcript in docs/ prints what it shows", "[docs]
 
 TEST_CASE("docs: the complete example of scene-format.md is the scene the tests load", "[docs]") {
     const fs::path root = STRAHL_SOURCE_DIR;
-    std::ifstream page(root / "docs" / "scene-format.md");
-    std::string line, example;
-    bool in_section = false;
-    int fences = 0;
-    while (std::getline(page, line)) {
-        if (line.rfind("## ", 0) == 0) in_section = line.rfind("## 6. A complete example", 0) == 0;
-        if (!in_section) continue;
-        if (line.rfind("```", 0) == 0) {
-            ++fences;
-        } else if (fences == 1) {
-            example += line + "\n";  // the section's first code block
+    std::string example;
+    for (const CodeBlock& block : code_blocks(root / "docs" / "scene-format.md"))
+        if (block.section.rfind("## 6. A complete example", 0) == 0) {
+            for (const std::string& row : block.rows) example += row + "\n";
+            break;  // the section's first code block
         }
-    }
     std::ifstream file(root / "tests" / "data" / "good" / "everything.scene");
     std::string scene{std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
     REQUIRE_FALSE(example.empty());

@@ -56,7 +56,8 @@ bool roots(const Cone& cone, const Frame& f, const Ray& ray, Roots& out) {
     // The roots are t = (-b ± √disc) / a, half a chord of √disc / |a| apart. A pair closer than
     // the touch tolerance is a tangent whether rounding left it just real or just complex.
     double disc = f.b * f.b - f.a * f.c;
-    const double touch_half = 0.5 * kTouchRel * size_of(cone) / std::sqrt(dd);
+    const double len = std::sqrt(dd), touch = kTouchRel * size_of(cone);
+    const double touch_half = 0.5 * touch / len;
     if (disc < 0.0) {
         if (-disc > (f.a * touch_half) * (f.a * touch_half)) return false;
         disc = 0.0;
@@ -66,8 +67,7 @@ bool roots(const Cone& cone, const Frame& f, const Ray& ray, Roots& out) {
     double t0 = q / f.a;
     double t1 = q != 0.0 ? f.c / q : t0;
     if (t0 > t1) std::swap(t0, t1);
-    double chord = (t1 - t0) * std::sqrt(dd);
-    out = {t0, t1, chord <= kTouchRel * size_of(cone)};
+    out = {t0, t1, (t1 - t0) * len <= touch};
     if (out.touch) out.t0 = out.t1 = 0.5 * (t0 + t1);
     return true;
 }
@@ -133,20 +133,21 @@ bool within_height(const Cone& cone, const Frame& f, double t) {
     return h >= 0.0 && h <= cone.height;
 }
 
-/// How far along the line to start solving: at its point nearest the cone's middle. From far
+/// Where along the line to start solving: at its point nearest the cone's middle. From far
 /// away the quadratic's terms nearly cancel (b² ≈ ac), and its roots lose about ε·t² (a ray
 /// from 1e8 away missed its crossing by 0.06; docs/math.md §1); from near the cone they keep
-/// the precision of the sphere's and the cylinder's closest-approach forms.
-double near_start(const Cone& cone, const Ray& ray) {
+/// the precision of the sphere's and the cylinder's closest-approach forms. Returns the line
+/// from there: its t is the caller's less `shift`.
+Ray from_near(const Cone& cone, const Ray& ray, double& shift) {
     const double dd = glm::dot(ray.dir, ray.dir);
-    if (!(dd > 0.0)) return 0.0;
-    return glm::dot(0.5 * (cone.base + cone.top) - ray.origin, ray.dir) / dd;
+    shift = dd > 0.0 ? glm::dot(0.5 * (cone.base + cone.top) - ray.origin, ray.dir) / dd : 0.0;
+    return Ray{ray.at(shift), ray.dir};
 }
 
-/// The closed frustum's chord along `ray`, solved from near_start.
+/// The closed frustum's chord along `ray`, solved from near the cone.
 bool capped_chord_from_near(const Cone& cone, const Ray& ray, Chord& out) {
-    const double s = near_start(cone, ray);
-    if (!capped_chord(cone, Ray{ray.at(s), ray.dir}, out)) return false;
+    double s;
+    if (!capped_chord(cone, from_near(cone, ray, s), out)) return false;
     out.t_in += s;
     out.t_out += s;
     return true;
@@ -174,8 +175,8 @@ std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range) {
         if (!capped_chord_from_near(c, ray, chord)) return std::nullopt;
         return chord_hit(chord, range);
     }
-    const double s = near_start(c, ray);
-    const Ray near{ray.at(s), ray.dir};
+    double s;
+    const Ray near = from_near(c, ray, s);
     Frame f = frame(c, near);
     Roots r;
     if (!roots(c, f, near, r) || r.touch) return std::nullopt;
@@ -190,8 +191,8 @@ void crossings(const Cone& c, const Ray& line, CrossingList& out) {
         if (capped_chord_from_near(c, line, chord)) append_chord(chord, out);
         return;
     }
-    const double s = near_start(c, line);
-    const Ray near{line.at(s), line.dir};
+    double s;
+    const Ray near = from_near(c, line, s);
     Frame f = frame(c, near);
     Roots r;
     if (!roots(c, f, near, r)) return;

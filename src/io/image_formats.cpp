@@ -1,7 +1,6 @@
 // The table of output formats and the sRGB transfer curve.
 #include "io/image_formats.h"
 
-#include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
@@ -10,6 +9,7 @@
 #include <limits>
 
 #include "core/diag.h"
+#include "core/file_extension.h"
 
 namespace strahl {
 
@@ -25,10 +25,8 @@ constexpr std::array kFormats{
 }  // namespace
 
 const FormatInfo* find_format(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
+    std::string ext = lowercase_extension(path);
     if (!ext.empty()) ext.erase(0, 1);
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     for (const FormatInfo& f : kFormats)
         if (f.extension == ext) return &f;
     return nullptr;

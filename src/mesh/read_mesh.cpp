@@ -3,7 +3,6 @@
 
 #include <fmt/format.h>
 
-#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include <system_error>
 
 #include "core/diag.h"
+#include "core/file_extension.h"
 #include "mesh/mesh_limits.h"
 #include "mesh/obj_reader.h"
 #include "mesh/off_reader.h"
@@ -26,8 +26,7 @@ namespace fs = std::filesystem;
 enum class MeshFormat { obj, stl, ply, off };
 
 MeshFormat format_of(const std::string& name) {
-    std::string ext = fs::path(name).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowercase_extension(name);
     if (ext == ".obj") return MeshFormat::obj;
     if (ext == ".stl") return MeshFormat::stl;
     if (ext == ".ply") return MeshFormat::ply;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <system_error>
 
+#include "core/file_extension.h"
 #include "scene/builder.h"
 #include "scene/limits.h"
 #include "scene/mesh_import.h"
@@ -62,8 +63,7 @@ std::optional<std::string> read_file(const std::string& path, std::string& reaso
 
 /// The reader a file's extension asks for (case-insensitive).
 Format check_extension(const std::string& path, bool allow_none) {
-    std::string ext = fs::path(path).extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const std::string ext = lowercase_extension(path);
     if (ext == ".scene" || (allow_none && ext.empty())) return Format::native;
     if (ext == ".nff") return Format::nff;
     std::string what =

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <utility>
 
+#include "core/file_extension.h"
 #include "mesh/read_mesh.h"
 #include "mesh/weld.h"
 
@@ -54,9 +55,7 @@ std::vector<std::array<Vec3, 3>> smooth_normals(const Mesh& mesh, double degrees
 }  // namespace
 
 bool is_mesh_file(const std::string& path) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lowercase_extension(path);
     return ext == ".obj" || ext == ".stl" || ext == ".ply" || ext == ".off";
 }
 

@@ -244,8 +244,9 @@ private:
             if (patch) {
                 const Token nt = peek();
                 Vec3 nv = vec3("a vertex normal");
-                if (glm::length(nv) == 0.0 && !zero_normal) zero_normal = nt.loc;
-                normals[static_cast<size_t>(i)] = glm::length(nv) > 0.0 ? glm::normalize(nv) : nv;
+                const double length = glm::length(nv);
+                if (length == 0.0 && !zero_normal) zero_normal = nt.loc;
+                normals[static_cast<size_t>(i)] = length > 0.0 ? glm::normalize(nv) : nv;
             }
         }
         // SPD skips what has no area, whatever its normals; one such entity counts once.

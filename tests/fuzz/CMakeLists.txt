@@ -10,7 +10,7 @@ if(STRAHL_FUZZ)
     set(fuzz_output_dir ${PROJECT_BINARY_DIR}/fuzz)
 else()
     add_library(strahl_fuzz_replay OBJECT replay_main.cpp)
-    target_link_libraries(strahl_fuzz_replay PRIVATE strahl_options)
+    target_link_libraries(strahl_fuzz_replay PRIVATE strahl_core strahl_options)
     set(fuzz_output_dir ${CMAKE_CURRENT_BINARY_DIR})
     # Includes named by a seed resolve against the working folder, kept empty as tools/fuzz
     # keeps it, so every seed is read as the fuzzer reads it.

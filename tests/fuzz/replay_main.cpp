@@ -2,9 +2,9 @@
 // the folders given, one input at a time, as libFuzzer replays a corpus. The test suite builds
 // each target with it (gcc, and under the sanitize preset its sanitizers), so every target keeps
 // building and its seeds keep passing without a clang build; tools/fuzz does the fuzzing.
-// Usage: TARGET EXT DIR...   A finding aborts, as under libFuzzer; no input found exits 1.
+// Usage: TARGET EXT DIR...   (EXT in lower case; any case of it matches.) A finding aborts, as
+// under libFuzzer; no input found exits 1.
 #include <algorithm>
-#include <cctype>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -14,17 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "core/file_extension.h"
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size);
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string lowercase(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return s;
-}
 
 std::vector<std::uint8_t> bytes_of(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
@@ -39,12 +35,11 @@ int main(int argc, char** argv) {
         return 2;
     }
     std::string extension = ".";
-    extension += lowercase(argv[1]);
+    extension += argv[1];
     std::vector<fs::path> inputs;
     for (int i = 2; i < argc; ++i)
         for (const auto& entry : fs::recursive_directory_iterator(argv[i]))
-            if (entry.is_regular_file() &&
-                lowercase(entry.path().extension().string()) == extension)
+            if (entry.is_regular_file() && strahl::lowercase_extension(entry.path()) == extension)
                 inputs.push_back(entry.path());
     // Sorted, so a finding is reported at the same input on every run.
     std::sort(inputs.begin(), inputs.end());
