@@ -23,6 +23,7 @@ add_library(strahl_core STATIC
     geometry/transformed.cpp
     geometry/triangle.cpp
     geometry/triangle_mesh.cpp
+    mesh/face_builder.cpp
     mesh/generate.cpp
     mesh/mesh_analysis.cpp
     mesh/obj_reader.cpp
@@ -54,9 +55,11 @@ add_library(strahl_core STATIC
     render/whitted.cpp
     volume/estimate.cpp
     volume/exact_volume.cpp
+    volume/groups.cpp
     volume/map_image.cpp
     volume/measure.cpp
     volume/segments.cpp
+    volume/solids.cpp
     volume/thickness_map.cpp
     volume/view.cpp
 )

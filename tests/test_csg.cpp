@@ -241,7 +241,9 @@ TEST_CASE("csg: bounds, names, solidity and unbounded results", "[csg]") {
     Plane floor{Vec3{0.0}, Vec3{0, 1, 0}};  // the half-space y <= 0
     Csg cap = make_csg(CsgOp::intersect, {s, floor});
     CHECK(bounds(cap).lo == Vec3{-1, -1, -1});
-    CHECK(bounds(cap).hi == Vec3{1, 1, 1});  // the sphere's box: boxes are not cut by planes
+    CHECK(bounds(cap).hi == Vec3{1, 0, 1});  // the plane's side is along an axis: it cuts the box
+    Plane tilted{Vec3{0.0}, glm::normalize(Vec3{0, 1, 1})};
+    CHECK(bounds(make_csg(CsgOp::intersect, {s, tilted})).hi == Vec3{1, 1, 1});  // not along one
     Csg u = make_csg(CsgOp::unite, {s, ball(3, 0.5)});
     CHECK(bounds(u).hi == Vec3{3.5, 1, 1});
     CHECK(bounds(make_csg(CsgOp::subtract, {s, ball(3, 3)})).hi == Vec3{1, 1, 1});

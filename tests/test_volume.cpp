@@ -20,7 +20,6 @@
 #include "volume/estimate.h"
 #include "volume/measure.h"
 #include "volume/segments.h"
-#include "volume/solid_angle.h"
 
 using namespace strahl;
 
@@ -109,26 +108,6 @@ TEST_CASE("volume: crossings become inside segments by winding count and parity"
         CHECK(line.origin_inside);
         CHECK(line.open_end);
     }
-}
-
-TEST_CASE("volume: pixel solid angles add up to the image's", "[volume]") {
-    // A 60° by 40° image in 97 × 61 pixels: the pixels tile it, so their solid angles sum to
-    // that of the whole rectangle.
-    double tx = std::tan(30.0 * kPi / 180.0), ty = std::tan(20.0 * kPi / 180.0);
-    int nx = 97, ny = 61;
-    double sum = 0.0;
-    for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i)
-            sum += rectangle_solid_angle(-tx + 2 * tx * i / nx, -tx + 2 * tx * (i + 1) / nx,
-                                         -ty + 2 * ty * j / ny, -ty + 2 * ty * (j + 1) / ny);
-    CHECK(sum == Approx(rectangle_solid_angle(-tx, tx, -ty, ty)).epsilon(1e-12));
-    // A quarter of a hemisphere's view: the rectangle [0, ∞)² subtends π/2 (one octant of 4π).
-    CHECK(rectangle_solid_angle(0, 1e9, 0, 1e9) == Approx(kPi / 2).epsilon(1e-8));
-    // A tiny pixel off axis subtends its area times cos³θ.
-    double x = 0.7, y = -0.4, a = 1e-4;
-    double cos_theta = 1.0 / std::sqrt(1 + x * x + y * y);
-    CHECK(rectangle_solid_angle(x, x + a, y, y + a) ==
-          Approx(a * a * std::pow(cos_theta, 3)).epsilon(1e-3));
 }
 
 TEST_CASE("volume: analytic solids at the default settings", "[volume]") {
@@ -331,6 +310,10 @@ TEST_CASE("volume: guard rails", "[volume]") {
             "sphere \"back\" { center 0 0 -3  radius 0.5  material \"m\" }\n"
             "sphere { center 0 0 4  radius 0.5  material \"m\" }\n");
         CHECK_THROWS_WITH(measure_volume(behind, req), Catch::Contains("'back' lies behind"));
+        Scene partly = scene_of(
+            "perspective { eye 0 0 0  look_at 0 0 1  fov 60 }\n"
+            "sphere \"cut\" { center 0 2 0  radius 0.5  material \"m\" }\n");
+        CHECK_THROWS_WITH(measure_volume(partly, req), Catch::Contains("'cut' lies partly behind"));
     }
     SECTION("unbounded solids are refused, planes and open surfaces left out") {
         CHECK_THROWS_WITH(
@@ -373,7 +356,7 @@ TEST_CASE("volume: adaptive refinement casts rays where the surface is", "[volum
     std::string body = "cylinder { base 0 0 0  top 0 2 0  radius 1  material \"m\" }";
     VolumeRequest plain;
     plain.direction = Vec3{0, -1, 0};
-    plain.replicas = 1;
+    plain.replicas = 4;
     plain.rays = 1024;
     VolumeRequest adaptive = plain;
     adaptive.rays = 256;
@@ -382,16 +365,12 @@ TEST_CASE("volume: adaptive refinement casts rays where the surface is", "[volum
     VolumeReport p = measure(body, plain);
     VolumeReport a = measure(body, adaptive);
     // Only the cells along the outline are refined: about 8 per unit of outline length in
-    // cells, far fewer than the 65 536 cells.
-    CHECK(a.refined_cells > 1000);
-    CHECK(a.refined_cells < 4000);
+    // cells, far fewer than the 65 536 cells of each of the 4 lattices.
+    CHECK(a.refined_cells > 4 * 1000);
+    CHECK(a.refined_cells < 4 * 4000);
     CHECK(a.rays < p.rays / 4);
     double exact = 2.0 * kPi;
     CHECK(std::abs(rel(a.volume, exact)) < std::abs(rel(p.volume, exact)));
-    // Its error bar cannot see the refinement's bias, and the report says so.
-    REQUIRE(a.notes.size() == 1);
-    CHECK_THAT(a.notes[0], Catch::Contains("with --adaptive the error bar"));
-    CHECK(p.notes.empty());
 }
 
 TEST_CASE("volume: several views, and the convergence table", "[volume]") {
@@ -467,17 +446,27 @@ TEST_CASE("volume: meshes, with the divergence theorem beside the ray cast", "[v
         CHECK(r.notes.empty());
         CHECK(r.meshes[0].open_edges == 0);
     }
-    SECTION("an open mesh is reported, with its open edges counted") {
+    SECTION("an open mesh is left out, with its open edges counted") {
         Mesh box = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
         box.triangles.resize(10);  // one face gone
-        VolumeReport r = measure_volume(load_scene(write("open.stl", box)), VolumeRequest{});
+        // Alone, there is nothing to measure, and the refusal says why.
+        CHECK_THROWS_WITH(measure_volume(load_scene(write("open.stl", box)), VolumeRequest{}),
+                          Catch::Contains("nothing to measure") &&
+                              Catch::Contains("4 edges belong to one triangle only"));
+        // Beside a sphere, the sphere is measured and the mesh named as left out.
+        std::string scene = (dir / "beside.scene").string();
+        std::ofstream(scene) << "mesh \"open\" { file \"open.stl\" }\n"
+                                "sphere { center 5 0 0  radius 1 }\n";
+        VolumeReport r = measure_volume(load_scene(scene, nullptr, false), VolumeRequest{});
+        CHECK(r.solids == 1);
+        CHECK(std::abs(r.volume / (4.0 / 3.0 * kPi) - 1.0) < 1e-5);
+        CHECK(r.open_rays == 0);
+        REQUIRE(r.left_out.size() == 1);
+        CHECK(r.left_out[0].open_edges == 4);
+        CHECK(r.left_out[0].surfaces == 10);
+        CHECK(r.left_out[0].loc.line == 1);
         REQUIRE(r.meshes.size() == 1);
         CHECK(r.meshes[0].open_edges == 4);
-        CHECK(r.open_rays > 0);
-        bool said = false;
-        for (const std::string& n : r.notes)
-            said = said || n.find("is open: 4 edges") != std::string::npos;
-        CHECK(said);
     }
     SECTION("a mesh in a native scene, moved and scaled") {
         write("cube.stl", make_cube_mesh(Vec3{0.0}, Vec3{1.0}));

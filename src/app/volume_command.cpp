@@ -96,7 +96,9 @@ std::string vec3(const Vec3& v) {
 void print_text(const VolumeArgs& a, const VolumeReport& r) {
     const VolumeRequest& q = a.request;
     fmt::print("strahl volume: {}\n", a.scene);
-    fmt::print("  solids        {} measured\n", r.solids);
+    fmt::print(
+        "  solids        {} measured{}\n", r.solids,
+        r.left_out.empty() ? "" : fmt::format(", {} left out (see the notes)", r.left_out.size()));
     std::string projection =
         r.projection == VolumeProjection::parallel
             ? "parallel projection"
@@ -118,11 +120,28 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
                    : r.exact_parts.size() < static_cast<size_t>(r.solids)
                        ? "of the solids that have one"
                        : "an upper bound: the solids' boxes overlap");
-        for (const ExactPart& p : r.exact_parts)
-            fmt::print("                  {:.9g}  {}\n", p.volume, p.label);
+        constexpr std::size_t kShown = 8;  // all of them are in --json
+        for (std::size_t i = 0; i < std::min(kShown, r.exact_parts.size()); ++i)
+            fmt::print("                  {:.9g}  {}\n", r.exact_parts[i].volume,
+                       r.exact_parts[i].label);
+        if (r.exact_parts.size() > kShown)
+            fmt::print("                  ... and {} more\n", r.exact_parts.size() - kShown);
         if (r.exact_sum_is_exact && *r.exact_sum > 0.0)
             fmt::print("  difference    {:+.2e} relative to the closed form\n",
                        r.volume / *r.exact_sum - 1.0);
+    }
+    if (r.groups.size() > 1) {
+        // Each group has a window of its own: solids far apart are not left between the rays.
+        constexpr std::size_t kShown = 8;
+        fmt::print("  groups        {} windows, one for each group of solids whose boxes overlap\n",
+                   r.groups.size());
+        for (std::size_t i = 0; i < std::min(kShown, r.groups.size()); ++i) {
+            const GroupResult& g = r.groups[i];
+            fmt::print("    {:.9g} ± {:.2g}  {} solid{} from {}, {} rays per side\n", g.volume,
+                       g.std_error, g.solids, g.solids == 1 ? "" : "s", g.first, g.rays);
+        }
+        if (r.groups.size() > kShown)
+            fmt::print("    ... and {} more groups\n", r.groups.size() - kShown);
     }
     if (r.views.size() > 1) {
         fmt::print("  views\n");
@@ -145,16 +164,22 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
                        grouped(c.rays), c.volume, c.volume / *r.reference - 1.0,
                        c.std_error / *r.reference, c.seconds);
     }
-    for (const MeshCheck& m : r.meshes)
+    for (const MeshCheck& m : r.meshes) {
+        // The divergence theorem against the ray cast of the mesh alone, where there is one.
+        std::string against;
+        if (m.ray_cast && *m.ray_cast != 0.0)
+            against = fmt::format(" ({:+.2e} from its ray cast)",
+                                  m.divergence_volume / *m.ray_cast - 1.0);
         fmt::print(
-            "  mesh          {}: {} triangles, divergence theorem {:.9g} ({:+.2e} from the "
-            "ray cast), {} shell{}, {} open and {} inconsistent edges\n",
-            m.label, m.triangles, m.divergence_volume,
-            r.volume > 0 ? m.divergence_volume / r.volume - 1.0 : 0.0, m.shells,
-            m.shells == 1 ? "" : "s", m.open_edges, m.inconsistent_edges);
+            "  mesh          {}: {} triangles, divergence theorem {:.9g}{}, {} shell{}, {} open "
+            "and {} inconsistent edges\n",
+            m.label, m.triangles, m.divergence_volume, against, m.shells, m.shells == 1 ? "" : "s",
+            m.open_edges, m.inconsistent_edges);
+    }
     if (r.map)
         fmt::print("  map           wrote {} ({}x{}, thickness 0 to {:.6g})\n", a.map, r.map->width,
                    r.map->height, r.map->max);
+    for (const std::string& w : r.warnings) fmt::print("  warning: {}\n", w);
     for (const std::string& n : r.notes) fmt::print("  note: {}\n", n);
 }
 
@@ -222,11 +247,28 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
                     {"width", r.map->width},
                     {"height", r.map->height},
                     {"max_thickness", r.map->max}};
+    json groups = json::array();
+    for (const GroupResult& g : r.groups)
+        groups.push_back({{"first", g.first},
+                          {"solids", g.solids},
+                          {"rays_per_side", g.rays},
+                          {"volume", g.volume},
+                          {"std_error", g.std_error}});
+    j["groups"] = groups;
+    json left_out = json::array();
+    for (const LeftOut& l : r.left_out)
+        left_out.push_back({{"what", l.what},
+                            {"reason", l.reason},
+                            {"at", to_string(l.loc)},
+                            {"surfaces", l.surfaces},
+                            {"open_edges", l.open_edges}});
+    j["left_out"] = left_out;
     json meshes = json::array();
     for (const MeshCheck& m : r.meshes)
         meshes.push_back({{"mesh", m.label},
                           {"triangles", m.triangles},
                           {"divergence_volume", m.divergence_volume},
+                          {"ray_cast", m.ray_cast ? json(*m.ray_cast) : json()},
                           {"shells", m.shells},
                           {"open_edges", m.open_edges},
                           {"inconsistent_edges", m.inconsistent_edges},
@@ -234,6 +276,7 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
     j["meshes"] = meshes;
     j["open_rays"] = r.open_rays;
     j["notes"] = r.notes;
+    j["warnings"] = r.warnings;
     fmt::print("{}\n", j.dump(2));
 }
 
@@ -249,6 +292,9 @@ int run_volume(VolumeArgs& a) {
     q.convergence = !a.convergence.empty();
     if (!a.dir.empty()) {
         Vec3 d{a.dir[0], a.dir[1], a.dir[2]};
+        // Scaled by its largest component first, so 1e300 1e300 0 does not overflow the length.
+        double largest = max_abs_component(d);
+        if (std::isfinite(largest) && largest > 0.0) d /= largest;
         if (!(glm::length(d) > 0.0) || !std::isfinite(glm::length(d)))
             throw InputError(
                 fmt::format("--dir {} {} {} is not a direction: it must be a "
@@ -259,6 +305,10 @@ int run_volume(VolumeArgs& a) {
         q.direction = d;
     }
     check_flags_apply(a);
+    if (!(q.margin > 1.0))
+        throw InputError(
+            "--margin must be more than 1: the window's border rays must pass clear of the "
+            "solids");
     if (a.weights == "pyramid" && q.projection != VolumeProjection::central && !q.scene_camera)
         throw InputError(
             "--weights pyramid applies to central projection: add "
@@ -368,8 +418,9 @@ std::function<int()> add_volume_command(CLI::App& app) {
                     "camera (its projection, position and field of view)")
         ->check(CLI::IsMember({"fitted", "scene"}));
     cmd->add_option("--views", q.views,
-                    "Estimate from K fixed directions and report each, their mean and standard "
-                    "error (default 1)")
+                    "Estimate from K fixed directions (with --camera scene: K camera positions "
+                    "around its look_at) and report each, their mean and standard error "
+                    "(default 1)")
         ->check(in_range(1, limits::kMaxVolumeViews));
     cmd->add_option("--replicas", q.replicas,
                     "Shifted lattices per view, for mean and standard error (default 4)")
@@ -377,8 +428,8 @@ std::function<int()> add_volume_command(CLI::App& app) {
     a->margin_flag =
         cmd->add_option(
                "--margin", q.margin,
-               "Fitted views: the window's size over that of the solids' projected bounding box "
-               "(default 1.05)")
+               "Fitted views: the window's size over that of the solids' projected bounding box, "
+               "more than 1 (default 1.05)")
             ->check(in_range(1.0, 100.0));
     a->distance_flag = cmd->add_option("--distance", q.distance,
                                        "Fitted central views: camera distance in half-diagonals of "

@@ -19,6 +19,12 @@ void parallel_for(std::size_t count, int threads, const std::function<void(std::
     if (count == 0) return;
     const int workers = static_cast<int>(
         std::min<std::size_t>(static_cast<std::size_t>(worker_count(threads)), count));
+    if (workers == 1 && !on_progress) {
+        // Nobody to report to: the calling thread does the work, with no hand-over to a
+        // worker (volume mode runs thousands of small loops, one per group of solids).
+        for (std::size_t i = 0; i < count; ++i) work(i, 0);
+        return;
+    }
     std::atomic<std::size_t> next{0};
     std::atomic<std::size_t> done{0};
     std::atomic<bool> failed{false};

@@ -1,6 +1,9 @@
 // Axis-aligned bounding boxes, for acceleration structures and for fitting volume-mode views.
 #pragma once
 
+#include <array>
+#include <cstddef>
+
 #include "core/math.h"
 
 namespace strahl {
@@ -13,6 +16,15 @@ struct Bounds {
     bool finite() const { return is_finite(lo) && is_finite(hi); }
     Vec3 center() const { return 0.5 * (lo + hi); }
     Vec3 extent() const { return hi - lo; }
+    /// Corner k of 8: bit 0 picks hi.x over lo.x, bit 1 hi.y, bit 2 hi.z.
+    Vec3 corner(int k) const {
+        return {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z};
+    }
+    std::array<Vec3, 8> corners() const {
+        std::array<Vec3, 8> c;
+        for (int k = 0; k < 8; ++k) c[static_cast<std::size_t>(k)] = corner(k);
+        return c;
+    }
 
     void expand(const Vec3& p) {
         lo = glm::min(lo, p);

@@ -155,8 +155,17 @@ void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& 
 }
 
 Bounds bounds(const Cylinder& c) {
-    if (c.kind == CylinderKind::infinite) return Bounds::infinite();
-    return bounds_between(c, 0.0, c.height);
+    if (c.kind != CylinderKind::infinite) return bounds_between(c, 0.0, c.height);
+    // Endless along its axis, but never farther from it than the radius: along a world axis the
+    // cylinder's axis does not move on, its extent is finite. So an intersection of infinite
+    // cylinders along different axes (a Steinmetz solid) has a finite box.
+    Bounds b = Bounds::infinite();
+    for (int i = 0; i < 3; ++i)
+        if (c.axis[i] == 0.0) {
+            b.lo[i] = c.base[i] - c.radius;
+            b.hi[i] = c.base[i] + c.radius;
+        }
+    return b;
 }
 
 Bounds bounds_between(const Cylinder& c, double h_lo, double h_hi) {

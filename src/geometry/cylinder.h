@@ -29,7 +29,8 @@ Cylinder make_cylinder(const Vec3& base, const Vec3& top, double radius, Cylinde
 std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range);
 void crossings(const Cylinder& c, const Ray& line, CrossingList& out);
 void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal);
-Bounds bounds(const Cylinder& c);  ///< infinite for CylinderKind::infinite
+/// For CylinderKind::infinite: infinite but along the world axes its axis does not move on.
+Bounds bounds(const Cylinder& c);
 /// The box of the part of a finite cylinder between heights h_lo and h_hi along its axis
 /// (0 <= h_lo < h_hi <= height): a piece of it, for the BVH.
 Bounds bounds_between(const Cylinder& c, double h_lo, double h_hi);

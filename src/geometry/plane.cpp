@@ -48,8 +48,17 @@ void surface_at(const Plane& pl, const Vec3& p, Part, Vec3& point, Vec3& normal)
     point = p - glm::dot(p - pl.point, pl.normal) * pl.normal;
 }
 
-Bounds bounds(const Plane&) {
-    return Bounds::infinite();
+Bounds bounds(const Plane& pl) {
+    // The half-space behind the normal: bounded on one side where the normal is along an axis,
+    // so a slab cut from an infinite cylinder by two planes has a finite box.
+    Bounds b = Bounds::infinite();
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;
+        if (pl.normal[j] != 0.0 || pl.normal[k] != 0.0) continue;
+        if (pl.normal[i] > 0.0) b.hi[i] = pl.point[i];
+        if (pl.normal[i] < 0.0) b.lo[i] = pl.point[i];
+    }
+    return b;
 }
 
 }  // namespace strahl

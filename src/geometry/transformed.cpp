@@ -43,14 +43,23 @@ void surface_at(const Transformed& t, const Vec3& p, Part part, int leaf, Vec3& 
 Bounds bounds(const Transformed& t) {
     Bounds local = bounds(*t.shape);
     if (local.empty()) return local;
-    if (!local.finite()) return Bounds::infinite();
     Affine w = to_world(t);
-    Bounds world;
-    for (int k = 0; k < 8; ++k) {
-        Vec3 corner{k & 1 ? local.hi.x : local.lo.x, k & 2 ? local.hi.y : local.lo.y,
-                    k & 4 ? local.hi.z : local.lo.z};
-        world.expand(w.point(corner));
+    if (!local.finite()) {
+        // Interval arithmetic, axis by axis: an infinite extent spreads only to the world axes
+        // the map sends it to, so an axis-aligned infinite cylinder moved or scaled keeps its
+        // finite sides.
+        Bounds world{w.offset, w.offset};
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                double m = w.linear[j][i];  // row i, column j (GLM is column-major)
+                if (m == 0.0) continue;
+                world.lo[i] += m > 0.0 ? m * local.lo[j] : m * local.hi[j];
+                world.hi[i] += m > 0.0 ? m * local.hi[j] : m * local.lo[j];
+            }
+        return world;
     }
+    Bounds world;
+    for (const Vec3& corner : local.corners()) world.expand(w.point(corner));
     return world;
 }
 

@@ -3,7 +3,9 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "geometry/bounds.h"
 #include "mesh/mesh.h"
@@ -44,5 +46,32 @@ struct MeshTopology {
 };
 
 MeshTopology analyse_topology(const Mesh& mesh);
+
+/// One shell: triangles connected through shared edges (after welding), as a mesh of its own.
+struct MeshShell {
+    Mesh mesh;  ///< the shell's triangles, in input order, over its own (welded) positions
+    std::vector<std::int32_t> triangles;  ///< each one's index in the input mesh
+    /// Edges used by an odd number of the shell's triangles: a hole's border, or a fin. A shell
+    /// without them is closed.
+    std::size_t open_edges = 0;
+    /// Edges used by an even number, but not as often each way: wound inconsistently.
+    std::size_t inconsistent_edges = 0;
+
+    bool closed() const { return open_edges == 0; }
+};
+
+/// The mesh's shells, in the order of their first triangles. Triangles with a repeated vertex
+/// belong to none.
+std::vector<MeshShell> split_shells(const Mesh& mesh);
+
+/// Turns triangles so that every edge two triangles share is run both ways, starting from the
+/// first triangle of each shell (its winding wins). Returns how many were turned, or nothing if
+/// the surface cannot be wound consistently (it is one-sided, or edges of more triangles stay
+/// unbalanced); then the mesh is left as it was.
+std::optional<std::size_t> orient_consistently(Mesh& mesh);
+
+/// Every triangle turned round (and the vertex normals with them): an inside-out shell the right
+/// way round.
+void turn_inside_out(Mesh& mesh);
 
 }  // namespace strahl

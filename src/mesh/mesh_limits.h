@@ -13,6 +13,9 @@ namespace strahl::limits {
 inline constexpr std::int64_t kMaxMeshTriangles = 50'000'000;  ///< 600 MB of indices
 /// STL stores every corner of every triangle, so three times the triangles (3.6 GB).
 inline constexpr std::int64_t kMaxMeshVertices = 3 * kMaxMeshTriangles;
+/// A face of more corners is refused: cutting it along its own diagonals (ear clipping) takes
+/// up to n³ steps for a concave outline, a few seconds at this size.
+inline constexpr std::int64_t kMaxFaceCorners = 1024;
 /// A binary STL at the triangle limit is 2.5 GB; text formats get some room beyond that.
 inline constexpr std::uint64_t kMaxMeshFileBytes = 4ull << 30;
 

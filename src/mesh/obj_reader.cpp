@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "mesh/face_builder.h"
 #include "mesh/mesh_limits.h"
-#include "mesh/polygon_fan.h"
 #include "mesh/text_scanner.h"
 
 namespace strahl {
@@ -227,7 +227,7 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
     ObjCounts counts = check(bytes, name);
 
     tinyobj::ObjReaderConfig config;
-    config.triangulate = false;  // fans, as for the other formats
+    config.triangulate = false;  // cut by FaceBuilder, as for the other formats
     config.vertex_color = false;
     tinyobj::ObjReader reader;
     // tinyobjloader would take a byte order mark for part of the first statement.
@@ -252,6 +252,7 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
     mesh.triangles.reserve(static_cast<std::size_t>(counts.triangles));
     std::int64_t faces = 0;
     std::vector<std::int32_t> corners;
+    FaceBuilder builder;
     for (const tinyobj::shape_t& shape : shapes) {
         std::size_t at = 0;
         for (unsigned char n : shape.mesh.num_face_vertices) {
@@ -267,7 +268,7 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
                                                  v + 1, faces + 1, count));
                 corners.push_back(v);
             }
-            add_fan(mesh, corners);
+            builder.add(mesh, corners);
             at += n;
             ++faces;
         }
@@ -278,6 +279,7 @@ Mesh read_obj(std::string_view bytes, const std::string& name) {
                          fmt::format("tinyobjloader read {} vertices and {} faces where strahl "
                                      "counted {} and {}",
                                      count, faces, counts.positions, counts.faces));
+    builder.finish(mesh);
     mesh.normals = vertex_normals(attrib, shapes, count);
     return mesh;
 }

@@ -6,8 +6,8 @@
 
 #include <vector>
 
+#include "mesh/face_builder.h"
 #include "mesh/mesh_limits.h"
-#include "mesh/polygon_fan.h"
 #include "mesh/text_scanner.h"
 
 namespace strahl {
@@ -130,6 +130,7 @@ Mesh read_off(std::string_view bytes, const std::string& name) {
     }
 
     std::vector<std::int32_t> corners;
+    FaceBuilder builder;
     std::int64_t triangles = 0;
     for (std::int64_t f = 0; f < nf; ++f) {
         TextToken t = s.next();
@@ -137,6 +138,9 @@ Mesh read_off(std::string_view bytes, const std::string& name) {
             s.fail(t, fmt::format("expected face {} of {}, found the end of the file", f + 1, nf));
         std::int64_t n = s.integer(t, "the number of the face's vertices");
         if (n < 3) s.fail(t, fmt::format("a face needs at least 3 vertices, found {}", n));
+        if (n > limits::kMaxFaceCorners)
+            s.fail(t, fmt::format("a face may have at most {} vertices, found {}",
+                                  limits::kMaxFaceCorners, n));
         triangles += n - 2;
         if (triangles > limits::kMaxMeshTriangles)
             s.fail(t, fmt::format("more than {} triangles (the limit)", limits::kMaxMeshTriangles));
@@ -152,7 +156,7 @@ Mesh read_off(std::string_view bytes, const std::string& name) {
                                       index, nv));
             corners.push_back(static_cast<std::int32_t>(index));
         }
-        add_fan(mesh, corners);
+        builder.add(mesh, corners);
         int colour = 0;
         for (TextToken u = s.next_on_line(); !u.empty(); u = s.next_on_line()) {
             if (++colour > kMaxFaceColourValues)
@@ -164,6 +168,7 @@ Mesh read_off(std::string_view bytes, const std::string& name) {
     }
     TextToken after = s.next();
     if (!after.empty()) s.fail(after, "unexpected " + describe(after) + " after the last face");
+    builder.finish(mesh);
     return mesh;
 }
 

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "mesh/byte_reader.h"
+#include "mesh/face_builder.h"
 #include "mesh/mesh_limits.h"
-#include "mesh/polygon_fan.h"
 #include "mesh/text_scanner.h"
 
 namespace strahl {
@@ -353,6 +353,7 @@ Mesh read_binary_body(std::string_view bytes, const PlyHeader& h, const MeshLayo
     BinaryBody body(bytes,
                     h.format == PlyFormat::big_endian ? std::endian::big : std::endian::little);
     Mesh mesh = start_mesh(m, name);
+    FaceBuilder builder;
     std::vector<std::int32_t> corners;
     std::int64_t triangles = 0;
     std::size_t at = h.body;
@@ -405,6 +406,11 @@ Mesh read_binary_body(std::string_view bytes, const PlyHeader& h, const MeshLayo
                                      fmt::format("face {} of {} has {} vertices (a face needs at "
                                                  "least 3)",
                                                  i + 1, e.count, count));
+                if (count > limits::kMaxFaceCorners)
+                    throw byte_error(name, count_at,
+                                     fmt::format("face {} of {} has {} vertices (a face may have "
+                                                 "at most {})",
+                                                 i + 1, e.count, count, limits::kMaxFaceCorners));
                 triangles += count - 2;
                 if (triangles > limits::kMaxMeshTriangles)
                     throw byte_error(name, count_at,
@@ -420,7 +426,7 @@ Mesh read_binary_body(std::string_view bytes, const PlyHeader& h, const MeshLayo
                                                      i + 1, e.count, index, m.vertex->count));
                     corners.push_back(static_cast<std::int32_t>(index));
                 }
-                add_fan(mesh, corners);
+                builder.add(mesh, corners);
             }
             if (vertex) {
                 mesh.positions.push_back(p);
@@ -432,6 +438,7 @@ Mesh read_binary_body(std::string_view bytes, const PlyHeader& h, const MeshLayo
         throw byte_error(name, at,
                          fmt::format("{} byte{} after the last element", bytes.size() - at,
                                      bytes.size() - at == 1 ? "" : "s"));
+    builder.finish(mesh);
     return mesh;
 }
 
@@ -441,6 +448,7 @@ Mesh read_ascii_body(std::string_view bytes, const PlyHeader& h, const MeshLayou
                      const std::string& name) {
     TextScanner s(bytes, name, false, h.body, h.body_line);
     Mesh mesh = start_mesh(m, name);
+    FaceBuilder builder;
     std::vector<std::int32_t> corners;
     std::int64_t triangles = 0;
     for (const PlyElement& e : h.elements) {
@@ -477,6 +485,9 @@ Mesh read_ascii_body(std::string_view bytes, const PlyHeader& h, const MeshLayou
                 if (indices) {
                     if (count < 3)
                         s.fail(t, fmt::format("a face needs at least 3 vertices, found {}", count));
+                    if (count > limits::kMaxFaceCorners)
+                        s.fail(t, fmt::format("a face may have at most {} vertices, found {}",
+                                              limits::kMaxFaceCorners, count));
                     triangles += count - 2;
                     if (triangles > limits::kMaxMeshTriangles)
                         s.fail(t, fmt::format("more than {} triangles (the limit)",
@@ -499,7 +510,7 @@ Mesh read_ascii_body(std::string_view bytes, const PlyHeader& h, const MeshLayou
                                                  index, m.vertex->count));
                     corners.push_back(static_cast<std::int32_t>(index));
                 }
-                if (indices) add_fan(mesh, corners);
+                if (indices) builder.add(mesh, corners);
             }
             TextToken extra = s.next_on_line();
             if (!extra.empty())
@@ -514,6 +525,7 @@ Mesh read_ascii_body(std::string_view bytes, const PlyHeader& h, const MeshLayou
     }
     TextToken extra = s.next();
     if (!extra.empty()) s.fail(extra, "unexpected " + describe(extra) + " after the last element");
+    builder.finish(mesh);
     return mesh;
 }
 

@@ -11,15 +11,18 @@
 #include "core/diag.h"
 #include "core/parallel.h"
 #include "render/intersect.h"
-#include "volume/solid_angle.h"
+#include "volume/solids.h"
 
 namespace strahl {
 
 namespace {
 
-/// The cells of one view's lattice, row by row. Parallel: the points h·R(angle)·(i + ox,
-/// j + oy) that lie in the window, each standing for an h × h square (a rotated cell); central:
-/// the nx × ny pixels of the image rectangle, the ray at `offset` within each.
+/// The cells of one view's lattice, row by row, in lattice coordinates: cell (i, row) is a
+/// fixed unit square, and its ray passes through the point `offset` within it (sub-cells of a
+/// refined cell likewise). Parallel: the square stands for h × h of the window, rotated by
+/// `angle`, and only cells whose ray lies in the window are cast; central: the cells are the
+/// pixels of the image rectangle, one more column and row than it needs so that every shift
+/// keeps it covered (past its border there is nothing, as the guard rail checks).
 class Lattice {
 public:
     Lattice(const VolumeView& view, const EstimateOptions& o) : view_(view), o_(o) {
@@ -39,8 +42,6 @@ public:
                            static_cast<int>(std::lround(2.0 * view.half_height / longer * o.rays)));
             px_ = 2.0 * view.half_width / nx_;
             py_ = 2.0 * view.half_height / ny_;
-            // The pixel grid is shifted by `offset` pixels: one more column and row keep the
-            // image covered (past its border there is nothing, as the guard rail checks).
             ++nx_;
             ++ny_;
             rows_ = static_cast<std::size_t>(ny_);
@@ -51,47 +52,49 @@ public:
     std::size_t rows() const { return rows_; }
 
     /// The cells [begin, end) of row r.
-    void row_range(std::size_t r, int& begin, int& end) const {
-        if (!parallel()) {
-            begin = 0;
-            end = nx_;
-            return;
-        }
-        double v = static_cast<double>(static_cast<int>(r) - half_rows_) + o_.offset.y;
+    std::pair<int, int> row_range(std::size_t r) const {
+        if (!parallel()) return {0, nx_};
+        double v = row_v(r) + o_.offset.y;
         // x = h(cos·u − sin·v) in [−hw, hw] and y = h(sin·u + cos·v) in [−hh, hh], u = i + ox.
         double lo = -kInfinity, hi = kInfinity;
         clip(cos_, -sin_ * v, view_.half_width / h_, lo, hi);
         clip(sin_, cos_ * v, view_.half_height / h_, lo, hi);
-        begin = static_cast<int>(std::ceil(lo - o_.offset.x));
-        end = static_cast<int>(std::floor(hi - o_.offset.x)) + 1;
-        if (end < begin) end = begin;
+        int begin = static_cast<int>(std::ceil(lo - o_.offset.x));
+        int end = static_cast<int>(std::floor(hi - o_.offset.x)) + 1;
+        return {begin, std::max(begin, end)};
     }
 
-    /// The ray through sub-cell (a, b) of `split` × `split` in cell (i, row r), and its weight:
-    /// the area it stands for (parallel) or its solid angle (central).
-    void cell_ray(std::size_t r, int i, int a, int b, int split, Ray& ray, double& weight) const {
+    /// A ray of the lattice, and what it stands for: an area (parallel) or a solid angle
+    /// (central).
+    struct CellRay {
+        Ray ray;
+        double weight = 0.0;
+    };
+
+    /// The ray through sub-cell (a, b) of `split` × `split` in cell (i, row r).
+    CellRay cell_ray(std::size_t r, int i, int a, int b, int split) const {
         double sub = 1.0 / split;
-        double du = (a + 0.5) * sub - 0.5, dv = (b + 0.5) * sub - 0.5;
+        // Each ray uniformly placed in its own (sub-)cell keeps the estimate unbiased whatever
+        // cells are refined. (Sub-rays centred on the cell's one ray instead would keep the
+        // lattice's cancellation of first-order errors, but blur the refined region's edge:
+        // measured, a bias 30 times the error bar on a box.)
+        double du = (a + o_.offset.x) * sub, dv = (b + o_.offset.y) * sub;
         if (parallel()) {
-            double u = i + o_.offset.x + du;
-            double v = static_cast<double>(static_cast<int>(r) - half_rows_) + o_.offset.y + dv;
+            double u = i + du, v = row_v(r) + dv;
             double x = h_ * (cos_ * u - sin_ * v), y = h_ * (sin_ * u + cos_ * v);
-            ray = Ray{view_.origin + x * view_.right + y * view_.up, view_.forward};
-            weight = h_ * h_ * sub * sub;
-            return;
+            return {Ray{view_.origin + x * view_.right + y * view_.up, view_.forward},
+                    h_ * h_ * sub * sub};
         }
-        // Central: the sub-pixel's rectangle on the image plane, x to the right, y up, the ray
-        // through its middle. (A ray off the middle would cost an order of convergence: the
-        // solid angle per unit of image area, cos³θ, varies across the image.)
-        double x0 = -view_.half_width - o_.offset.x * px_ + (i + a * sub) * px_;
-        double y0 =
-            -view_.half_height - o_.offset.y * py_ + (static_cast<double>(r) + b * sub) * py_;
-        double sx = px_ * sub, sy = py_ * sub;
-        double x = x0 + 0.5 * sx, y = y0 + 0.5 * sy;
-        ray = Ray{view_.origin, view_.forward + x * view_.right + y * view_.up};
-        weight = o_.weights == CentralWeights::exact
-                     ? rectangle_solid_angle(x0, x0 + sx, y0, y0 + sy)
-                     : px_ * py_ * sub * sub;
+        // Central: x to the right, y up on the image plane at distance 1.
+        double x = -view_.half_width + (i - 0.5 + du) * px_;
+        double y = -view_.half_height + (static_cast<double>(r) - 0.5 + dv) * py_;
+        double area = px_ * py_ * sub * sub;
+        // The solid angle per unit of image area at (x, y) is cos³θ = (1 + x² + y²)^(-3/2).
+        // Taken where the ray crosses, not averaged over the cell, it keeps the estimate
+        // unbiased for a uniformly placed ray.
+        double q = 1.0 + x * x + y * y;
+        double weight = o_.weights == CentralWeights::exact ? area / (q * std::sqrt(q)) : area;
+        return {Ray{view_.origin, view_.forward + x * view_.right + y * view_.up}, weight};
     }
 
     /// Rays along the whole border of the window or image, about one per cell.
@@ -116,9 +119,13 @@ public:
     }
 
 private:
+    double row_v(std::size_t r) const {
+        return static_cast<double>(static_cast<int>(r) - half_rows_);
+    }
+
     /// Narrows [lo, hi] to the u with |a·u + b| <= limit.
     static void clip(double a, double b, double limit, double& lo, double& hi) {
-        if (std::abs(a) < 1e-15) {
+        if (a == 0.0) {
             if (std::abs(b) > limit) hi = -kInfinity;
             return;
         }
@@ -139,11 +146,12 @@ private:
 
 /// What went wrong on a ray, kept per row so the first one (in row order) is reported
 /// whatever the thread count.
-enum class Problem { none, eye_inside, behind_eye, open_surface };
+enum class Problem { none, eye_inside, behind_eye };
 
 struct RowResult {
     std::uint64_t open_rays = 0;
     double volume = 0.0;
+    std::array<double, 4> quarters{};
     double signed_volume = 0.0;
     Vec3 moment{0.0};
     std::uint64_t rays = 0;
@@ -153,13 +161,265 @@ struct RowResult {
     int problem_prim = -1;
 };
 
+/// One worker's reusable space, and its share of the per-primitive counts.
 struct Scratch {
-    CrossingList crossings;
     LineSegments line;
     CrossingList packet[kMaxPacket];  ///< the crossings of a packet of neighbouring lines
+    std::vector<std::uint64_t> crossed;
+    std::vector<std::uint64_t> stamp;  ///< the last cell that counted each primitive, plus one
 };
 
-/// A cell's signature for adaptive refinement: which boundaries its ray crossed.
+/// A ray waiting in a packet, with the cell it belongs to.
+struct Pending {
+    Lattice::CellRay cell_ray;
+    std::uint64_t cell = 0;  ///< a number unique to the cell in this lattice
+    int quarter = 0;         ///< its interleaved sub-lattice: odd column + 2 × odd row
+};
+
+/// Adds what the rays of a lattice saw to the rows' sums.
+class Summation {
+public:
+    Summation(const MeasuredSolids& solids, const EstimateOptions& o, bool parallel)
+        : solids_(solids), o_(o), parallel_(parallel) {}
+
+    /// Adds what one ray saw (its sorted crossings) to `row`.
+    void add(const Pending& p, const CrossingList& crossings, Scratch& s, RowResult& row) const {
+        const Ray& ray = p.cell_ray.ray;
+        inside_segments(crossings, o_.rule, solids_.surface_prim, s.line);
+        ++row.rays;
+        count_categories(crossings, s.line, row.counts);
+        for (const Crossing& c : crossings)
+            if (c.kind != CrossingKind::touch && c.prim >= 0) {
+                auto prim = static_cast<std::size_t>(c.prim);
+                if (s.stamp[prim] == p.cell + 1) continue;
+                s.stamp[prim] = p.cell + 1;
+                ++s.crossed[prim];
+            }
+        if (s.line.origin_inside || (!s.line.inside.empty() && s.line.inside.front().t_in < 0.0)) {
+            // The eye inside a solid, or a solid behind it (or behind the window's plane).
+            if (row.problem == Problem::none) {
+                row.problem = s.line.origin_inside ? Problem::eye_inside : Problem::behind_eye;
+                for (const Crossing& c : crossings)
+                    if (c.kind != CrossingKind::touch) {
+                        row.problem_prim = c.prim;
+                        break;
+                    }
+            }
+            return;
+        }
+        if (s.line.open_end) {
+            // A surface that does not close: the ray never leaves. Its infinite last piece is
+            // dropped and the ray counted, so the report can say how many.
+            ++row.open_rays;
+            s.line.inside.pop_back();
+        }
+        if (!s.line.windings.empty() && s.line.windings.back().t_out == kInfinity)
+            s.line.windings.pop_back();
+        const double w = p.cell_ray.weight;
+        if (parallel_) {
+            // Unit direction: lengths are differences of t. ∫ x dV = A ∫ (o + t·d) dt.
+            for (const Segment& seg : s.line.inside) {
+                double len = seg.t_out - seg.t_in;
+                row.volume += w * len;
+                row.quarters[static_cast<std::size_t>(p.quarter)] += w * len;
+                row.moment += w * (len * ray.origin +
+                                   0.5 * (seg.t_out * seg.t_out - seg.t_in * seg.t_in) * ray.dir);
+            }
+            for (const WindingPiece& piece : s.line.windings)
+                row.signed_volume += w * piece.winding * (piece.t_out - piece.t_in);
+            return;
+        }
+        // Distances from the eye: d = t·|dir|. The pyramid of solid angle ω holds ω/3·d³ up
+        // to distance d, with its centroid at 3/4 of the way along the ray.
+        double len = glm::length(ray.dir);
+        Vec3 unit = ray.dir / len;
+        for (const Segment& seg : s.line.inside) {
+            double d0 = seg.t_in * len, d1 = seg.t_out * len;
+            double cubes = d1 * d1 * d1 - d0 * d0 * d0;
+            double fourths = d1 * d1 * d1 * d1 - d0 * d0 * d0 * d0;
+            row.volume += w * cubes / 3.0;
+            row.quarters[static_cast<std::size_t>(p.quarter)] += w * cubes / 3.0;
+            row.moment += w * (cubes / 3.0 * ray.origin + fourths / 4.0 * unit);
+        }
+        for (const WindingPiece& piece : s.line.windings) {
+            double d0 = piece.t_in * len, d1 = piece.t_out * len;
+            row.signed_volume += w * piece.winding * (d1 * d1 * d1 - d0 * d0 * d0) / 3.0;
+        }
+    }
+
+private:
+    const MeasuredSolids& solids_;
+    const EstimateOptions& o_;
+    bool parallel_;
+};
+
+/// Casts `pending` (at most kMaxPacket neighbouring rays) as one packet and hands each ray's
+/// crossings, in order, to `use`.
+template <class Use>
+void cast_packet(const MeasuredSolids& solids, const std::vector<Pending>& pending, Scratch& s,
+                 Use&& use) {
+    const int n = static_cast<int>(pending.size());
+    Ray rays[kMaxPacket];
+    CrossingList* lists[kMaxPacket] = {};
+    for (int k = 0; k < n; ++k) {
+        rays[k] = pending[static_cast<std::size_t>(k)].cell_ray.ray;
+        lists[k] = &s.packet[k];
+    }
+    all_crossings(solids.scene, &solids.bvh, rays, n, lists);
+    for (int k = 0; k < n; ++k) use(pending[static_cast<std::size_t>(k)], s.packet[k]);
+}
+
+/// "'lens'", or "the sphere at a.scene:3:1" for an unnamed one.
+std::string describe_solid(const MeasuredSolids& solids, int prim) {
+    if (prim < 0) return "a solid";
+    return describe_primitive(solids.scene.primitives[static_cast<size_t>(prim)]);
+}
+
+/// Bad input about a solid, at the statement that made it ("a.scene:3:1: error: ...").
+InputError solid_error(const MeasuredSolids& solids, int prim, const std::string& message) {
+    if (prim < 0) return InputError(message);
+    return InputError(solids.scene.primitives[static_cast<size_t>(prim)].loc, message);
+}
+
+[[noreturn]] void throw_problem(const MeasuredSolids& solids, const VolumeView& view, Problem p,
+                                int prim) {
+    std::string name = describe_solid(solids, prim);
+    const bool central = view.projection == VolumeProjection::central;
+    const char* fix = view.scene_camera ? "move the camera, or leave out --camera scene to let "
+                                          "strahl fit a parallel view"
+                                        : "use --projection parallel";
+    if (p == Problem::eye_inside)
+        throw solid_error(
+            solids, prim,
+            central ? fmt::format("the camera is inside {}: central projection needs the eye "
+                                  "outside every solid ({})",
+                                  name, fix)
+                    : fmt::format("the camera's plane cuts {}: an orthographic camera sees only "
+                                  "what lies wholly in front of it ({})",
+                                  name, fix));
+    throw solid_error(
+        solids, prim,
+        fmt::format("{} lies behind the camera{}: it sees only what is in front of "
+                    "{} ({})",
+                    name, central ? "" : "'s plane", central ? "the eye" : "it", fix));
+}
+
+/// The guard rails cast before the lattice: the eye outside every solid, the border clear.
+void check_view(const MeasuredSolids& solids, const VolumeView& view, const Lattice& lattice,
+                const EstimateOptions& options) {
+    if (!lattice.parallel()) {
+        CrossingList crossings;
+        LineSegments line;
+        all_crossings(solids.scene, &solids.bvh, Ray{view.origin, view.forward}, crossings);
+        inside_segments(crossings, options.rule, solids.surface_prim, line);
+        if (line.origin_inside) {
+            int prim = -1;
+            for (const Crossing& c : crossings)
+                if (c.kind != CrossingKind::touch) {
+                    prim = c.prim;
+                    break;
+                }
+            throw_problem(solids, view, Problem::eye_inside, prim);
+        }
+    }
+    CrossingList crossings;
+    for (const Ray& ray : lattice.border_rays()) {
+        all_crossings(solids.scene, &solids.bvh, ray, crossings);
+        if (crossings.empty()) continue;
+        const int prim = crossings[0].prim;
+        const char* hint = view.scene_camera
+                               ? "widen the camera's view or move it back, or let strahl fit a "
+                                 "view by leaving out --camera scene"
+                               : "widen the view with --margin";
+        throw solid_error(
+            solids, prim,
+            fmt::format("{} is not wholly inside the view: a ray on the border of the {} meets "
+                        "it ({})",
+                        describe_solid(solids, prim), lattice.parallel() ? "window" : "image",
+                        hint));
+    }
+}
+
+}  // namespace
+
+bool RefineMask::refined(std::size_t row, int cell) const {
+    if (row >= cells.size()) return false;
+    const int k = cell - begin[row];
+    return k >= 0 && static_cast<std::size_t>(k) < cells[row].size() &&
+           cells[row][static_cast<std::size_t>(k)] != 0;
+}
+
+Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
+                         const EstimateOptions& options) {
+    auto start = std::chrono::steady_clock::now();
+    Lattice lattice(view, options);
+    check_view(solids, view, lattice, options);
+
+    const std::size_t rows = lattice.rows();
+    const std::size_t prims = solids.scene.primitives.size();
+    const int workers = worker_count(options.threads);
+    std::vector<Scratch> scratch(static_cast<size_t>(workers));
+    for (Scratch& s : scratch) {
+        s.crossed.assign(prims, 0);
+        s.stamp.assign(prims, 0);
+    }
+    std::vector<RowResult> results(rows);
+    const Summation sum(solids, options, lattice.parallel());
+    const int split = std::max(2, options.split);
+    parallel_for(
+        rows, options.threads,
+        [&](std::size_t r, int worker) {
+            throw_if_cancelled(options.cancel);
+            Scratch& s = scratch[static_cast<size_t>(worker)];
+            RowResult& row = results[r];
+            auto [begin, end] = lattice.row_range(r);
+            // Neighbours along the row walk the trees together, then add up in order.
+            std::vector<Pending> pending;
+            auto flush = [&] {
+                cast_packet(solids, pending, s, [&](const Pending& p, const CrossingList& c) {
+                    sum.add(p, c, s, row);
+                });
+                pending.clear();
+            };
+            for (int i = begin; i < end; ++i) {
+                const std::uint64_t cell = r * (1ull << 32) + static_cast<std::uint32_t>(i);
+                const bool refine = options.refine && options.refine->refined(r, i);
+                const int n = refine ? split : 1;
+                const int quarter = (i & 1) + 2 * static_cast<int>(r & 1);
+                row.refined += refine ? 1 : 0;
+                for (int b = 0; b < n; ++b)
+                    for (int a = 0; a < n; ++a) {
+                        pending.push_back({lattice.cell_ray(r, i, a, b, n), cell, quarter});
+                        if (pending.size() == kMaxPacket) flush();
+                    }
+            }
+            if (!pending.empty()) flush();
+        },
+        options.on_progress);
+
+    Estimate e;
+    e.crossed.assign(prims, 0);
+    for (const RowResult& row : results) {
+        if (row.problem != Problem::none)
+            throw_problem(solids, view, row.problem, row.problem_prim);
+        e.volume += row.volume;
+        for (std::size_t q = 0; q < 4; ++q) e.quarters[q] += 4.0 * row.quarters[q];
+        e.open_rays += row.open_rays;
+        e.signed_volume += row.signed_volume;
+        e.moment += row.moment;
+        e.rays += row.rays;
+        e.refined_cells += row.refined;
+        e.counts += row.counts;
+    }
+    for (const Scratch& s : scratch)
+        for (std::size_t p = 0; p < prims; ++p) e.crossed[p] += s.crossed[p];
+    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+namespace {
+
+/// A cell's signature for adaptive refinement: which boundaries its ray crossed, which way.
 std::uint32_t signature(const CrossingList& crossings) {
     std::uint32_t h = 0;
     for (const Crossing& c : crossings)
@@ -169,243 +429,61 @@ std::uint32_t signature(const CrossingList& crossings) {
     return h;
 }
 
-/// Adds what one ray saw (its sorted crossings), times `weight` and `sign`, to `row` (sign -1
-/// takes a coarse ray back out when adaptive refinement replaces its cell). Returns its
-/// signature.
-std::uint32_t add_ray(const MeasuredSolids& solids, const EstimateOptions& o, const Ray& ray,
-                      const CrossingList& crossings, double weight, bool parallel, double sign,
-                      Scratch& s, RowResult& row) {
-    inside_segments(crossings, o.rule, solids.surface_prim, s.line);
-    ++row.rays;
-    if (sign > 0.0) count_categories(crossings, s.line, row.counts);
-    auto flag = [&](Problem p) {
-        if (row.problem != Problem::none) return;
-        row.problem = p;
-        for (const Crossing& c : crossings)
-            if (c.kind != CrossingKind::touch) {
-                row.problem_prim = c.prim;
-                break;
-            }
-    };
-    if (s.line.open_end) {
-        // A surface that does not close (an open mesh): the ray never leaves. Its infinite
-        // last piece is dropped and the ray counted, so the report can say how many.
-        ++row.open_rays;
-        s.line.inside.pop_back();
-        if (!s.line.windings.empty()) s.line.windings.pop_back();
-    }
-    double w = sign * weight;
-    if (parallel) {
-        // Unit direction: lengths are differences of t. ∫ x dV = A ∫ (o + t·d) dt.
-        for (const Segment& seg : s.line.inside) {
-            double len = seg.t_out - seg.t_in;
-            row.volume += w * len;
-            row.moment += w * (len * ray.origin +
-                               0.5 * (seg.t_out * seg.t_out - seg.t_in * seg.t_in) * ray.dir);
-        }
-        for (const WindingPiece& p : s.line.windings)
-            row.signed_volume += w * p.winding * (p.t_out - p.t_in);
-    } else {
-        if (s.line.origin_inside) {
-            flag(Problem::eye_inside);
-            return 0;
-        }
-        if (!s.line.inside.empty() && s.line.inside.front().t_in < 0.0) {
-            flag(Problem::behind_eye);
-            return 0;
-        }
-        // Distances from the eye: d = t·|dir|. The pyramid of solid angle ω holds ω/3·d³
-        // up to distance d, with its centroid at 3/4 of the way along the ray.
-        double len = glm::length(ray.dir);
-        Vec3 unit = ray.dir / len;
-        for (const Segment& seg : s.line.inside) {
-            double d0 = seg.t_in * len, d1 = seg.t_out * len;
-            double cubes = d1 * d1 * d1 - d0 * d0 * d0;
-            double fourths = d1 * d1 * d1 * d1 - d0 * d0 * d0 * d0;
-            row.volume += w * cubes / 3.0;
-            row.moment += w * (cubes / 3.0 * ray.origin + fourths / 4.0 * unit);
-        }
-        for (const WindingPiece& p : s.line.windings) {
-            double d0 = p.t_in * len, d1 = p.t_out * len;
-            row.signed_volume += w * p.winding * (d1 * d1 * d1 - d0 * d0 * d0) / 3.0;
-        }
-    }
-    return signature(crossings);
-}
-
-/// Casts one ray and adds what it saw (add_ray).
-std::uint32_t cast(const MeasuredSolids& solids, const EstimateOptions& o, const Ray& ray,
-                   double weight, bool parallel, double sign, Scratch& s, RowResult& row) {
-    all_crossings(solids.scene, &solids.bvh, ray, s.crossings);
-    return add_ray(solids, o, ray, s.crossings, weight, parallel, sign, s, row);
-}
-
-/// "'lens'", or "the sphere" for an unnamed one: the error is placed at its statement.
-std::string describe_solid(const MeasuredSolids& solids, int prim) {
-    if (prim < 0) return "a solid";
-    const Primitive& p = solids.scene.primitives[static_cast<size_t>(prim)];
-    if (!p.name.empty()) return fmt::format("'{}'", p.name);
-    return fmt::format("the {}", shape_name(p.shape));
-}
-
-/// Bad input about a solid, at the statement that made it ("a.scene:3:1: error: ...").
-InputError solid_error(const MeasuredSolids& solids, int prim, const std::string& message) {
-    if (prim < 0) return InputError(message);
-    return InputError(solids.scene.primitives[static_cast<size_t>(prim)].loc, message);
-}
-
-[[noreturn]] void throw_problem(const MeasuredSolids& solids, Problem p, int prim) {
-    std::string name = describe_solid(solids, prim);
-    if (p == Problem::eye_inside)
-        throw solid_error(
-            solids, prim,
-            fmt::format("the camera is inside {}: central projection needs the eye outside every "
-                        "solid (move the camera out, or use --projection parallel)",
-                        name));
-    throw solid_error(
-        solids, prim,
-        fmt::format("{} lies behind the camera: central projection sees only what is in front "
-                    "of the eye (turn the camera, or use --projection parallel)",
-                    name));
-}
-
 }  // namespace
 
-Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
-                         const EstimateOptions& options) {
-    auto start = std::chrono::steady_clock::now();
-    Lattice lattice(view, options);
-    const bool parallel = lattice.parallel();
-
-    // Guard rails first. The eye must be outside every solid: a line through it tells.
-    if (!parallel) {
-        Scratch s;
-        RowResult probe;
-        cast(solids, options, Ray{view.origin, view.forward}, 0.0, false, 1.0, s, probe);
-        if (probe.problem == Problem::eye_inside)
-            throw_problem(solids, probe.problem, probe.problem_prim);
-    }
-    // The object must lie wholly inside the view.
-    {
-        CrossingList crossings;
-        for (const Ray& ray : lattice.border_rays()) {
-            all_crossings(solids.scene, &solids.bvh, ray, crossings);
-            if (crossings.empty()) continue;
-            const int prim = crossings[0].prim;
-            const char* hint =
-                view.scene_camera
-                    ? "widen the camera's view or move it back, or let strahl fit a view by "
-                      "leaving out --camera scene"
-                    : "widen the view with --margin";
-            throw solid_error(
-                solids, prim,
-                fmt::format("{} is not wholly inside the view: a ray on the border "
-                            "of the {} meets it ({})",
-                            describe_solid(solids, prim), parallel ? "window" : "image", hint));
+RefineMask refine_mask(const MeasuredSolids& solids, const VolumeView& view,
+                       const EstimateOptions& pilot) {
+    Lattice lattice(view, pilot);
+    const std::size_t rows = lattice.rows();
+    std::vector<std::vector<std::uint32_t>> signatures(rows);
+    RefineMask mask;
+    mask.begin.resize(rows);
+    mask.cells.resize(rows);
+    const int workers = worker_count(pilot.threads);
+    std::vector<Scratch> scratch(static_cast<size_t>(workers));
+    parallel_for(rows, pilot.threads, [&](std::size_t r, int worker) {
+        throw_if_cancelled(pilot.cancel);
+        Scratch& s = scratch[static_cast<size_t>(worker)];
+        auto [begin, end] = lattice.row_range(r);
+        mask.begin[r] = begin;
+        signatures[r].resize(static_cast<std::size_t>(end - begin));
+        std::vector<Pending> pending;
+        for (int i0 = begin; i0 < end; i0 += kMaxPacket) {
+            pending.clear();
+            for (int i = i0; i < std::min(end, i0 + kMaxPacket); ++i)
+                pending.push_back({lattice.cell_ray(r, i, 0, 0, 1), 0});
+            int i = i0;
+            cast_packet(solids, pending, s, [&](const Pending&, const CrossingList& c) {
+                signatures[r][static_cast<std::size_t>(i++ - begin)] = signature(c);
+            });
+        }
+    });
+    auto sig_at = [&](std::ptrdiff_t r, int i) -> std::uint32_t {
+        if (r < 0 || static_cast<std::size_t>(r) >= rows) return 0;
+        auto ur = static_cast<std::size_t>(r);
+        const int k = i - mask.begin[ur];
+        if (k < 0 || static_cast<std::size_t>(k) >= signatures[ur].size()) return 0;  // a miss
+        return signatures[ur][static_cast<std::size_t>(k)];
+    };
+    for (std::size_t r = 0; r < rows; ++r) {
+        auto sr = static_cast<std::ptrdiff_t>(r);
+        const int begin = mask.begin[r];
+        mask.cells[r].assign(signatures[r].size(), 0);
+        for (int i = begin; i < begin + static_cast<int>(signatures[r].size()); ++i) {
+            // All eight neighbours: an outline that clips a cell's corner passes between its
+            // ray and at least one of them (for four it can slip through).
+            std::uint32_t own = sig_at(sr, i);
+            bool differs = false;
+            for (int dr = -1; dr <= 1 && !differs; ++dr)
+                for (int di = -1; di <= 1; ++di)
+                    if (sig_at(sr + dr, i + di) != own) differs = true;
+            mask.cells[r][static_cast<std::size_t>(i - begin)] = differs ? 1 : 0;
         }
     }
-
-    const std::size_t rows = lattice.rows();
-    const int workers = worker_count(options.threads);
-    std::vector<Scratch> scratch(static_cast<size_t>(workers));
-    std::vector<RowResult> results(rows);
-    // Adaptive refinement needs every cell's signature before it can compare neighbours.
-    std::vector<std::vector<std::uint32_t>> signatures(options.adaptive ? rows : 0);
-    std::vector<int> row_begin(rows), row_end(rows);
-    for (std::size_t r = 0; r < rows; ++r) lattice.row_range(r, row_begin[r], row_end[r]);
-
-    auto progress = [&](double base, double share) {
-        return [&options, base, share](double f) {
-            if (options.on_progress) options.on_progress(base + share * f);
-        };
-    };
-    const double first_share = options.adaptive ? 0.5 : 1.0;
-    parallel_for(
-        rows, options.threads,
-        [&](std::size_t r, int worker) {
-            throw_if_cancelled(options.cancel);
-            Scratch& s = scratch[static_cast<size_t>(worker)];
-            RowResult& row = results[r];
-            if (options.adaptive)
-                signatures[r].resize(static_cast<size_t>(row_end[r] - row_begin[r]));
-            // Neighbours along the row walk the trees together, then add up in order.
-            for (int i0 = row_begin[r]; i0 < row_end[r]; i0 += kMaxPacket) {
-                const int n = std::min(kMaxPacket, row_end[r] - i0);
-                Ray rays[kMaxPacket];
-                double weights[kMaxPacket];
-                CrossingList* lists[kMaxPacket];
-                for (int k = 0; k < n; ++k) {
-                    lattice.cell_ray(r, i0 + k, 0, 0, 1, rays[k], weights[k]);
-                    lists[k] = &s.packet[k];
-                }
-                all_crossings(solids.scene, &solids.bvh, rays, n, lists);
-                for (int k = 0; k < n; ++k) {
-                    std::uint32_t sig = add_ray(solids, options, rays[k], s.packet[k], weights[k],
-                                                parallel, 1.0, s, row);
-                    if (options.adaptive)
-                        signatures[r][static_cast<size_t>(i0 + k - row_begin[r])] = sig;
-                }
-            }
-        },
-        progress(0.0, first_share));
-
-    if (options.adaptive) {
-        auto sig_at = [&](std::ptrdiff_t r, int i) -> std::uint32_t {
-            if (r < 0 || static_cast<std::size_t>(r) >= rows) return 0;
-            auto ur = static_cast<std::size_t>(r);
-            if (i < row_begin[ur] || i >= row_end[ur]) return 0;  // outside the window: a miss
-            return signatures[ur][static_cast<size_t>(i - row_begin[ur])];
-        };
-        const int split = std::max(2, options.split);
-        parallel_for(
-            rows, options.threads,
-            [&](std::size_t r, int worker) {
-                throw_if_cancelled(options.cancel);
-                Scratch& s = scratch[static_cast<size_t>(worker)];
-                RowResult& row = results[r];
-                auto sr = static_cast<std::ptrdiff_t>(r);
-                for (int i = row_begin[r]; i < row_end[r]; ++i) {
-                    // All eight neighbours: an outline that clips a cell's corner passes
-                    // between its ray and at least one of them (for 4 it can slip through).
-                    std::uint32_t own = sig_at(sr, i);
-                    bool differs = false;
-                    for (int dr = -1; dr <= 1 && !differs; ++dr)
-                        for (int di = -1; di <= 1; ++di)
-                            if (sig_at(sr + dr, i + di) != own) differs = true;
-                    if (!differs) continue;
-                    // The cell straddles a silhouette or an edge: its one ray is replaced by
-                    // split × split rays over the same cell.
-                    ++row.refined;
-                    Ray ray;
-                    double weight;
-                    lattice.cell_ray(r, i, 0, 0, 1, ray, weight);
-                    cast(solids, options, ray, weight, parallel, -1.0, s, row);
-                    for (int b = 0; b < split; ++b)
-                        for (int a = 0; a < split; ++a) {
-                            lattice.cell_ray(r, i, a, b, split, ray, weight);
-                            cast(solids, options, ray, weight, parallel, 1.0, s, row);
-                        }
-                }
-            },
-            progress(first_share, 1.0 - first_share));
-    }
-
-    Estimate e;
-    for (const RowResult& row : results) {
-        if (row.problem != Problem::none) throw_problem(solids, row.problem, row.problem_prim);
-        e.volume += row.volume;
-        e.open_rays += row.open_rays;
-        e.signed_volume += row.signed_volume;
-        e.moment += row.moment;
-        e.rays += row.rays;
-        e.refined_cells += row.refined;
-        e.counts += row.counts;
-    }
-    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return e;
+    return mask;
 }
 
-void replica_placement(int view, int replica, LatticeKind kind, double& angle, Vec2& offset) {
+Placement replica_placement(int view, int replica, LatticeKind kind, std::size_t group) {
     // 0.309 rad and (√2 − 1, √3 − 1): irrational, so no row of the lattice lines up with a
     // straight edge (docs/volume.md). Other lattices add a pseudo-random shift (a fixed
     // splitmix64 stream per view and replica, so runs repeat): independent, uniform shifts make
@@ -414,10 +492,15 @@ void replica_placement(int view, int replica, LatticeKind kind, double& angle, V
     // spread. Each view has its own stream: a solid that looks the same from two views (a
     // sphere) would otherwise give the same estimates twice, counted as independent.
     const bool rotated = kind == LatticeKind::rotated;
-    angle = rotated ? 0.309 : 0.0;
-    const bool shifted = view > 0 || replica > 0;
-    auto next = [state = 0x5eed0000ull + static_cast<std::uint64_t>(replica) +
-                         (static_cast<std::uint64_t>(view) << 32)]() mutable {
+    Placement p;
+    p.angle = rotated ? 0.309 : 0.0;
+    const bool shifted = view > 0 || replica != 0 || group > 0;
+    const std::uint64_t stream =
+        replica >= 0 ? static_cast<std::uint64_t>(replica) : 0x9111070000000000ull;
+    // The groups' streams start far apart in splitmix64's sequence (an odd multiplier other
+    // than its own step), so no two of them share shifts.
+    auto next = [state = 0x5eed0000ull + stream + (static_cast<std::uint64_t>(view) << 32) +
+                         static_cast<std::uint64_t>(group) * 0xD1B54A32D192ED03ull]() mutable {
         std::uint64_t z = (state += 0x9E3779B97F4A7C15ull);
         z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
         z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
@@ -425,8 +508,9 @@ void replica_placement(int view, int replica, LatticeKind kind, double& angle, V
     };
     double u = shifted ? next() : 0.0;
     double v = shifted ? next() : 0.0;
-    offset.x = std::fmod((rotated ? std::sqrt(2.0) - 1.0 : 0.5) + u, 1.0);
-    offset.y = std::fmod((rotated ? std::sqrt(3.0) - 1.0 : 0.5) + v, 1.0);
+    p.offset.x = std::fmod((rotated ? std::sqrt(2.0) - 1.0 : 0.5) + u, 1.0);
+    p.offset.y = std::fmod((rotated ? std::sqrt(3.0) - 1.0 : 0.5) + v, 1.0);
+    return p;
 }
 
 }  // namespace strahl

@@ -1,70 +1,25 @@
-// Choosing the solids, running the estimates, and the statistics over views and replicas.
+// Choosing the solids, fitting a window to each group of them, running the estimates, and the
+// statistics over views and replicas.
 #include "volume/measure.h"
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "accel/bvh.h"
 #include "core/diag.h"
+#include "core/parallel.h"
 #include "mesh/mesh_analysis.h"
 #include "volume/exact_volume.h"
+#include "volume/groups.h"
 
 namespace strahl {
 
 namespace {
-
-std::string label(const Primitive& p) {
-    if (!p.name.empty()) return fmt::format("'{}'", p.name);
-    return fmt::format("{} at {}", shape_name(p.shape), to_string(p.loc));
-}
-
-/// The measured part of the scene: its bounded solids and its bare surfaces (which may close
-/// around a volume, like a mesh); planes and open surfaces are left out with a note.
-struct Selection {
-    Scene scene;
-    std::vector<bool> surface;
-    std::vector<std::string> notes;
-};
-
-Selection select_solids(const Scene& scene) {
-    Selection sel;
-    sel.scene.source = scene.source;
-    for (const Primitive& p : scene.primitives) {
-        const Shape& base = untransformed(p.shape);  // a moved plane is still a plane
-        bool is_surface = is_bare_surface(p.shape);
-        if (std::holds_alternative<Plane>(base)) {
-            sel.notes.push_back(
-                fmt::format("left out the plane {}: a half-space has no finite volume", label(p)));
-            continue;
-        }
-        if (!bounds(p.shape).finite())
-            throw InputError(p.loc, fmt::format("the {} {} is unbounded, so its volume is "
-                                                "infinite (give it two ends, or leave it out)",
-                                                shape_name(p.shape), label(p)));
-        if (!is_surface && !is_solid(p.shape)) {
-            sel.notes.push_back(
-                fmt::format("left out the open {} {}: an open surface encloses no volume",
-                            shape_name(p.shape), label(p)));
-            continue;
-        }
-        sel.scene.primitives.push_back(p);
-        sel.surface.push_back(is_surface);
-    }
-    if (sel.scene.primitives.empty())
-        throw InputError(SourceLoc{scene.source, 0, 0},
-                         "there is nothing to measure: the scene has no bounded solid");
-    return sel;
-}
-
-bool boxes_disjoint(const Scene& s) {
-    // Pairwise; for big scenes the question is moot (meshes have no closed form anyway).
-    if (s.primitives.size() > 2000) return false;
-    for (size_t i = 0; i < s.primitives.size(); ++i)
-        for (size_t j = i + 1; j < s.primitives.size(); ++j)
-            if (bounds(s.primitives[i].shape).overlaps(bounds(s.primitives[j].shape))) return false;
-    return true;
-}
 
 double mean(const std::vector<double>& v) {
     double sum = 0.0;
@@ -80,169 +35,394 @@ double standard_error(const std::vector<double>& v) {
     return std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()));
 }
 
+/// Half the diagonal of the solids' box: the size the groups share the rays by.
+double half_diagonal(const std::vector<Primitive>& solids) {
+    Bounds box;
+    for (const Primitive& p : solids) box.expand(bounds(p.shape));
+    return 0.5 * glm::length(box.extent());
+}
+
+/// Solids measured together in windows of their own: a scene holding only them, its tree, and
+/// one window per view.
+struct Group {
+    Scene scene;
+    Bvh bvh;
+    std::vector<bool> surface;
+    std::vector<std::size_t> members;  ///< indices into the selection's primitives
+    std::vector<VolumeView> views;
+    double size = 0.0;
+};
+
 /// Every view × replica estimate at one lattice size.
 struct Level {
-    std::vector<double> volumes;
+    int n = 0;
+    std::vector<double> totals;        ///< per view and replica
+    std::array<double, 4> quarters{};  ///< the interleaved sub-lattices, summed over everything
+    std::vector<std::vector<double>> group_volumes;  ///< per group, per view and replica
+    std::vector<int> group_rays;                     ///< per group, along its longer side
     double signed_sum = 0.0;
     Vec3 moment{0.0};
     std::vector<ViewResult> views;
-    std::uint64_t rays = 0, border_rays = 0, refined = 0, open_rays = 0;
+    std::uint64_t rays = 0, refined = 0, open_rays = 0;
     SegmentCounts counts;
+    std::vector<std::uint64_t> crossed;  ///< per selected solid, over every lattice
+    std::vector<std::uint64_t>
+        fewest;  ///< per selected solid, in the lattice that crossed it least
     double seconds = 0.0;
 };
 
 class Runner {
 public:
-    Runner(const MeasuredSolids& solids, const VolumeRequest& req, std::vector<VolumeView> views,
-           std::vector<Vec3> directions, int units)
-        : solids_(solids),
+    Runner(std::vector<Group>& groups, const VolumeRequest& req, std::vector<Vec3> directions,
+           std::size_t solids, std::size_t units)
+        : groups_(groups),
           req_(req),
-          views_(std::move(views)),
           dirs_(std::move(directions)),
-          units_(units) {}
+          solids_(solids),
+          units_(static_cast<double>(units)) {
+        for (const Group& g : groups_) size_sq_ += g.size * g.size;
+    }
+
+    /// The rays along group g's longer side when the whole measurement has N.
+    int rays_for(const Group& g, int n) const {
+        if (groups_.size() == 1) return n;
+        double share = size_sq_ > 0.0 ? g.size / std::sqrt(size_sq_) : 1.0;
+        return std::max(std::min(n, kMinWindowRays), static_cast<int>(std::lround(n * share)));
+    }
+
+    /// Called after each view with the solids' crossings in that view's lattices.
+    std::function<void(std::size_t view, const std::vector<std::uint64_t>& crossed)> after_view;
 
     Level run(int n, int replicas) {
+        const auto start = std::chrono::steady_clock::now();
         Level level;
-        for (size_t v = 0; v < views_.size(); ++v) {
+        level.n = n;
+        level.crossed.assign(solids_, 0);
+        level.fewest.assign(solids_, std::numeric_limits<std::uint64_t>::max());
+        level.group_volumes.resize(groups_.size());
+        for (const Group& g : groups_) level.group_rays.push_back(rays_for(g, n));
+        std::vector<RefineMask> masks(groups_.size());
+        std::vector<Estimate> estimates(groups_.size());
+        for (std::size_t v = 0; v < dirs_.size(); ++v) {
             std::vector<double> own;
+            std::vector<std::uint64_t> view_crossed(solids_, 0);
             ViewResult vr;
             vr.direction = dirs_[v];
             for (int r = 0; r < replicas; ++r) {
-                EstimateOptions o;
-                o.rays = n;
-                o.rule = req_.rule;
-                o.weights = req_.weights;
-                o.adaptive = req_.adaptive;
-                o.split = req_.split;
-                o.threads = req_.threads;
-                o.cancel = req_.cancel;
-                replica_placement(static_cast<int>(v), r, req_.lattice, o.angle, o.offset);
-                int unit = done_++;
-                if (req_.on_progress)
-                    o.on_progress = [this, unit](double f) {
-                        req_.on_progress((unit + f) / units_);
-                    };
-                Estimate e = estimate_volume(solids_, views_[v], o);
-                own.push_back(e.volume);
-                level.volumes.push_back(e.volume);
-                level.signed_sum += e.signed_volume;
-                level.moment += e.moment;
-                level.rays += e.rays;
-                level.refined += e.refined_cells;
-                level.open_rays += e.open_rays;
-                level.counts += e.counts;
-                level.seconds += e.seconds;
-                vr.rays += e.rays;
+                const double unit = done_++;
+                auto progress = [this, unit](double f) {
+                    if (req_.on_progress) req_.on_progress((unit + f) / units_);
+                };
+                auto estimate = [&](std::size_t gi, int threads, bool report) {
+                    const Group& g = groups_[gi];
+                    MeasuredSolids solids{g.scene, g.bvh, g.surface};
+                    EstimateOptions o = options(level.group_rays[gi], threads);
+                    if (req_.adaptive && r == 0) {
+                        // The pilot lattice chooses the cells to refine, for every replica of
+                        // this view: independent of their shifts, so they stay unbiased.
+                        EstimateOptions pilot = o;
+                        Placement p = replica_placement(static_cast<int>(v), -1, req_.lattice, gi);
+                        pilot.angle = p.angle;
+                        pilot.offset = p.offset;
+                        masks[gi] = refine_mask(solids, g.views[v], pilot);
+                    }
+                    if (req_.adaptive) o.refine = &masks[gi];
+                    Placement p = replica_placement(static_cast<int>(v), r, req_.lattice, gi);
+                    o.angle = p.angle;
+                    o.offset = p.offset;
+                    if (report) o.on_progress = progress;
+                    estimates[gi] = estimate_volume(solids, g.views[v], o);
+                };
+                if (groups_.size() == 1) {
+                    estimate(0, req_.threads, true);
+                } else {
+                    // Many windows, most of them small: each is measured on one core.
+                    parallel_for(
+                        groups_.size(), req_.threads,
+                        [&](std::size_t gi, int) { estimate(gi, 1, false); }, progress);
+                }
+                double total = 0.0;
+                for (std::size_t gi = 0; gi < groups_.size(); ++gi) {
+                    const Group& g = groups_[gi];
+                    const Estimate& e = estimates[gi];
+                    total += e.volume;
+                    for (std::size_t q = 0; q < 4; ++q) level.quarters[q] += e.quarters[q];
+                    level.group_volumes[gi].push_back(e.volume);
+                    level.signed_sum += e.signed_volume;
+                    level.moment += e.moment;
+                    level.rays += e.rays;
+                    level.refined += e.refined_cells;
+                    level.open_rays += e.open_rays;
+                    level.counts += e.counts;
+                    vr.rays += e.rays;
+                    for (std::size_t k = 0; k < g.members.size(); ++k) {
+                        view_crossed[g.members[k]] += e.crossed[k];
+                        level.fewest[g.members[k]] =
+                            std::min(level.fewest[g.members[k]], e.crossed[k]);
+                    }
+                }
+                own.push_back(total);
+                level.totals.push_back(total);
             }
+            for (std::size_t k = 0; k < solids_; ++k) level.crossed[k] += view_crossed[k];
+            if (after_view) after_view(v, view_crossed);
             vr.volume = mean(own);
             vr.std_error = standard_error(own);
             level.views.push_back(vr);
         }
+        level.seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return level;
     }
 
 private:
-    const MeasuredSolids& solids_;
+    EstimateOptions options(int rays, int threads) const {
+        EstimateOptions o;
+        o.rays = rays;
+        o.rule = req_.rule;
+        o.weights = req_.weights;
+        o.split = req_.split;
+        o.threads = threads;
+        o.cancel = req_.cancel;
+        return o;
+    }
+
+    std::vector<Group>& groups_;
     const VolumeRequest& req_;
-    std::vector<VolumeView> views_;
     std::vector<Vec3> dirs_;
-    int units_;
-    int done_ = 0;
+    std::size_t solids_;
+    double units_;
+    double size_sq_ = 0.0;
+    double done_ = 0.0;
 };
+
+/// The groups, each a scene of its own with its tree.
+std::vector<Group> make_groups(const Scene& selected,
+                               const std::vector<std::vector<std::size_t>>& members) {
+    std::vector<Group> groups(members.size());
+    for (std::size_t gi = 0; gi < members.size(); ++gi) {
+        Group& g = groups[gi];
+        g.members = members[gi];
+        g.scene.source = selected.source;
+        for (std::size_t k : g.members) {
+            g.scene.primitives.push_back(selected.primitives[k]);
+            g.surface.push_back(is_bare_surface(selected.primitives[k].shape));
+        }
+        g.bvh = build_bvh(g.scene.primitives);
+        g.size = half_diagonal(g.scene.primitives);
+    }
+    return groups;
+}
+
+/// Whether the point lies inside the solid: the winding of the shape's crossings before it, along
+/// a line through it.
+bool contains(const Shape& shape, const Vec3& point, const Vec3& dir) {
+    CrossingList crossings;
+    strahl::crossings(shape, Ray{point, dir}, crossings);
+    int winding = 0;
+    for (const Crossing& c : crossings) {
+        if (!(c.t < 0.0)) break;
+        if (c.kind == CrossingKind::enter) ++winding;
+        if (c.kind == CrossingKind::exit) --winding;
+    }
+    return winding > 0;
+}
+
+/// Refuses a solid the scene camera's view does not wholly hold, where its shape tells; returns
+/// the solids only the rays can tell about.
+std::vector<std::size_t> check_in_view(const Scene& selected, const VolumeView& view,
+                                       std::size_t position, std::size_t positions) {
+    std::vector<std::size_t> unknown;
+    const std::string where =
+        positions > 1 ? fmt::format(" from camera position {} of {}", position + 1, positions)
+                      : std::string();
+    const bool central = view.projection == VolumeProjection::central;
+    for (std::size_t k = 0; k < selected.primitives.size(); ++k) {
+        const Primitive& p = selected.primitives[k];
+        switch (shape_in_view(view, p.shape)) {
+            case InView::inside: break;
+            case InView::unknown: unknown.push_back(k); break;
+            case InView::beside:
+                throw InputError(
+                    p.loc, fmt::format("{} is not wholly inside the view of the scene's camera{}: "
+                                       "part of it lies outside the {} (widen the camera's view "
+                                       "or move it back, or let strahl fit a view by leaving out "
+                                       "--camera scene)",
+                                       describe_primitive(p), where, central ? "image" : "window"));
+            case InView::behind: {
+                if (central && contains(p.shape, view.origin, view.forward))
+                    throw InputError(
+                        p.loc, fmt::format("the camera{} is inside {}: central projection needs "
+                                           "the eye outside every solid (move the camera out, or "
+                                           "leave out --camera scene to let strahl fit a parallel "
+                                           "view)",
+                                           where, describe_primitive(p)));
+                bool wholly = true;
+                for (const Vec3& c : bounds(p.shape).corners())
+                    wholly = wholly && glm::dot(c - view.origin, view.forward) < 0.0;
+                throw InputError(
+                    p.loc, fmt::format("{} lies {}behind the {}{}: the camera sees only what is in "
+                                       "front of {} (turn or move the camera, or leave out "
+                                       "--camera scene)",
+                                       describe_primitive(p), wholly ? "" : "partly ",
+                                       central ? "camera" : "camera's plane", where,
+                                       central ? "the eye" : "its plane"));
+            }
+        }
+    }
+    return unknown;
+}
+
+/// The error bar of a level: the spread of its independent estimates, or for a single lattice
+/// that of its four interleaved sub-lattices. Those are evenly spread shifts of a coarser
+/// lattice, not independent ones, so their mean (the lattice itself) is more accurate than their
+/// spread says: the bar is safe, not tight.
+double level_error(const Level& level, bool one_estimate) {
+    if (!one_estimate) return standard_error(level.totals);
+    return standard_error(std::vector<double>(level.quarters.begin(), level.quarters.end()));
+}
+
+std::string left_out_note(const LeftOut& l) {
+    return fmt::format("left out {}: {}", l.what, l.reason);
+}
 
 }  // namespace
 
 VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
     VolumeReport report;
-    Selection sel = select_solids(scene);
-    report.notes = sel.notes;
+    SolidSelection sel = select_solids(scene);
+    report.left_out = sel.left_out;
+    for (const LeftOut& l : sel.left_out) report.notes.push_back(left_out_note(l));
+    for (const Mended& m : sel.mended) report.notes.push_back(fmt::format("{}: {}", m.what, m.how));
+    for (const std::string& e : sel.empty) report.notes.push_back(e);
     report.solids = static_cast<int>(sel.scene.primitives.size());
-    Bvh bvh = build_bvh(sel.scene.primitives);
-    MeasuredSolids solids{sel.scene, bvh, sel.surface};
+    if (sel.scene.primitives.empty()) {
+        if (!sel.empty.empty()) {
+            // Nothing but empty solids: the volume is 0, and no ray is needed to know it.
+            report.error_method = "none needed: every solid is empty";
+            return report;
+        }
+        std::string why = "the scene has no bounded solid";
+        if (!sel.left_out.empty())
+            why = fmt::format("{} left out ({}{})", sel.left_out.size(),
+                              left_out_note(sel.left_out.front()),
+                              sel.left_out.size() > 1 ? ", ..." : "");
+        throw InputError(SourceLoc{scene.source, 0, 0},
+                         fmt::format("there is nothing to measure: {}", why));
+    }
 
     // Closed forms, where every measured solid has one.
     bool all_closed = true;
     double sum = 0.0;
     for (const Primitive& p : sel.scene.primitives) {
         if (auto v = exact_volume(p.shape)) {
-            report.exact_parts.push_back({label(p), *v});
+            report.exact_parts.push_back({describe_primitive(p), *v});
             sum += *v;
         } else {
             all_closed = false;
         }
     }
     if (!report.exact_parts.empty()) report.exact_sum = sum;
-    report.exact_sum_is_exact = all_closed && boxes_disjoint(sel.scene);
+    const std::vector<std::vector<std::size_t>> overlaps = overlap_groups(sel.scene.primitives);
+    report.exact_sum_is_exact = all_closed && overlaps.size() == sel.scene.primitives.size();
 
-    // The views.
-    std::vector<VolumeView> views;
+    // The groups and their views: with the scene's camera one group seen from the camera (or
+    // from K positions around its look_at), else a window fitted to each group of solids whose
+    // boxes overlap.
     std::vector<Vec3> dirs;
+    std::vector<Group> groups;
+    std::vector<std::vector<std::size_t>> unknown;  // per view: solids only the rays place
     if (req.scene_camera) {
-        if (req.views > 1)
-            throw InputError("--views needs fitted views: it cannot be used with --camera scene");
-        // The scene's camera decides the projection.
-        VolumeView v = scene_camera_view(scene.camera, scene.image.width, scene.image.height);
-        views.push_back(v);
-        dirs.push_back(v.forward);
+        std::vector<std::size_t> all(sel.scene.primitives.size());
+        for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+        groups = make_groups(sel.scene, {all});
+        std::vector<Camera> cameras = cameras_around(scene.camera, req.views);
+        for (std::size_t k = 0; k < cameras.size(); ++k) {
+            VolumeView v = scene_camera_view(cameras[k], scene.image.width, scene.image.height);
+            unknown.push_back(check_in_view(sel.scene, v, k, cameras.size()));
+            groups[0].views.push_back(v);
+            dirs.push_back(v.forward);
+        }
     } else {
+        groups = make_groups(sel.scene, overlaps);
         dirs = req.views > 1 ? fixed_view_directions(req.views)
                              : std::vector<Vec3>{glm::normalize(req.direction)};
-        for (const Vec3& d : dirs)
-            views.push_back(
-                req.projection == VolumeProjection::parallel
-                    ? fit_parallel_view(sel.scene.primitives, d, req.margin)
-                    : fit_central_view(sel.scene.primitives, d, req.distance, req.margin));
+        for (Group& g : groups)
+            for (const Vec3& d : dirs)
+                g.views.push_back(
+                    req.projection == VolumeProjection::parallel
+                        ? fit_parallel_view(g.scene.primitives, d, req.margin)
+                        : fit_central_view(g.scene.primitives, d, req.distance, req.margin));
     }
-    report.projection = views[0].projection;
+    report.projection = groups[0].views[0].projection;
+    if (req.adaptive && dirs.size() * static_cast<std::size_t>(req.replicas) == 1)
+        throw InputError(
+            "--adaptive needs several shifted lattices to measure its error (their shared "
+            "shift is what its error depends on): use --replicas 2 or more (default 4)");
 
     // The lattice sizes: the convergence table's powers of two, then the requested size.
     std::vector<int> sizes;
     if (req.convergence)
         for (int n = 16; n < req.rays; n *= 2) sizes.push_back(n);
     sizes.push_back(req.rays);
-    const int per_level = static_cast<int>(views.size()) * req.replicas;
+    const std::size_t per_level = dirs.size() * static_cast<std::size_t>(req.replicas);
     const bool one_estimate = per_level == 1;
-    // One estimate gives no spread: a lattice of half the rays per side stands in for it.
-    const bool halving = one_estimate && !req.convergence;
-    int units = per_level * static_cast<int>(sizes.size()) + (halving ? 1 : 0);
-    Runner runner(solids, req, views, dirs, units);
+    std::size_t units = per_level * sizes.size();
+    Runner runner(groups, req, dirs, sel.scene.primitives.size(), units);
+    runner.after_view = [&](std::size_t v, const std::vector<std::uint64_t>& crossed) {
+        if (unknown.empty()) return;
+        for (std::size_t k : unknown[v])
+            if (crossed[k] == 0) {
+                const Primitive& p = sel.scene.primitives[k];
+                throw InputError(
+                    p.loc, fmt::format("{} is not in the view of the scene's camera{}: no ray of "
+                                       "it meets the solid (turn or widen the camera, or leave "
+                                       "out --camera scene)",
+                                       describe_primitive(p),
+                                       dirs.size() > 1 ? fmt::format(" from position {} of {}",
+                                                                     v + 1, dirs.size())
+                                                       : std::string()));
+            }
+    };
 
     std::vector<Level> levels;
-    Level half;
-    if (halving) half = runner.run(std::max(2, req.rays / 2), 1);
     for (int n : sizes) levels.push_back(runner.run(n, req.replicas));
     const Level& top = levels.back();
 
-    report.volume = mean(top.volumes);
-    report.signed_volume = top.signed_sum / static_cast<double>(top.volumes.size());
+    report.volume = mean(top.totals);
+    report.signed_volume = top.signed_sum / static_cast<double>(top.totals.size());
     report.views = top.views;
     report.rays = top.rays;
     report.refined_cells = top.refined;
     report.counts = top.counts;
     for (const Level& l : levels) report.seconds += l.seconds;
-    report.seconds += half.seconds;
     if (report.volume > 0.0)
-        report.centroid = top.moment / (static_cast<double>(top.volumes.size()) * report.volume);
+        report.centroid = top.moment / (static_cast<double>(top.totals.size()) * report.volume);
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        const Group& g = groups[gi];
+        report.groups.push_back({describe_primitive(g.scene.primitives.front()),
+                                 static_cast<int>(g.members.size()), top.group_rays[gi],
+                                 mean(top.group_volumes[gi]),
+                                 standard_error(top.group_volumes[gi])});
+    }
 
-    if (!one_estimate) {
-        report.std_error = standard_error(top.volumes);
+    report.std_error = level_error(top, one_estimate);
+    if (!one_estimate)
         report.error_method =
-            views.size() > 1
+            dirs.size() > 1
                 ? fmt::format(
                       "standard error of the mean of {} estimates ({} views x {} "
                       "shifted lattices)",
-                      per_level, views.size(), req.replicas)
+                      per_level, dirs.size(), req.replicas)
                 : fmt::format("standard error of the mean of {} shifted lattices", req.replicas);
-    } else {
-        const Level& coarse =
-            req.convergence && levels.size() > 1 ? levels[levels.size() - 2] : half;
-        report.std_error = std::abs(report.volume - mean(coarse.volumes)) / 3.0;
-        report.error_method = fmt::format(
-            "a third of the difference to a lattice of {} rays per side (the error falls like "
-            "N^-2)",
-            req.convergence && levels.size() > 1 ? sizes[sizes.size() - 2]
-                                                 : std::max(2, req.rays / 2));
-    }
+    else
+        report.error_method =
+            "standard error of the lattice's four interleaved halves (one lattice has no spread "
+            "of its own: --replicas gives independent ones)";
+    if (per_level == 2)
+        report.warnings.push_back(
+            "the error bar is the spread of only two estimates, a rough guide: the true error "
+            "exceeds three bars in one case of five; use --replicas 4 or more");
 
     if (req.exact) {
         report.reference = req.exact;
@@ -254,14 +434,33 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.reference = report.volume;
         report.reference_source = fmt::format("the estimate at N = {}", req.rays);
     }
-    if (req.adaptive)
-        report.notes.push_back(
-            "with --adaptive the error bar is the lattices' spread, and they share the bias "
-            "refinement brings to smooth outlines: it can be off by orders of magnitude either "
-            "way (docs/volume.md, section 6)");
+
+    // Solids too few rays crossed: the lattices' spread may not show their error, and a solid
+    // no ray met is missing from the volume.
+    {
+        std::size_t sparse = 0, fewest = 0;
+        for (std::size_t k = 0; k < top.fewest.size(); ++k) {
+            if (top.fewest[k] >= kMinSolidRays) continue;
+            if (sparse++ == 0 || top.fewest[k] < top.fewest[fewest]) fewest = k;
+        }
+        if (sparse > 0)
+            report.warnings.push_back(fmt::format(
+                "{} crossed by fewer than {} rays in a lattice ({}{}, by {}): the error bar may "
+                "not show {} error{}; raise --rays",
+                sparse == 1 ? "1 solid was" : fmt::format("{} solids were", sparse), kMinSolidRays,
+                sparse == 1 ? "" : "the fewest, ", describe_primitive(sel.scene.primitives[fewest]),
+                top.fewest[fewest], sparse == 1 ? "its" : "their",
+                top.fewest[fewest] == 0
+                    ? ", and where no ray crossed a solid its volume is missing from the estimate"
+                    : ""));
+    }
+    if (req.weights == CentralWeights::pyramid && report.projection == VolumeProjection::central)
+        report.warnings.push_back(
+            "the pyramid weights over-estimate every ray off the view's centre by about sec³θ "
+            "(docs/volume.md, section 3): the error bar does not include that bias");
     report.open_rays = top.open_rays;
     if (top.open_rays > 0)
-        report.notes.push_back(fmt::format(
+        report.warnings.push_back(fmt::format(
             "{} rays were still inside after their last crossing: a surface does not close, and "
             "the volume counts only the parts between entries and exits",
             top.open_rays));
@@ -270,24 +469,29 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         MeshCheck c;
         c.label = m.name.empty() ? m.file : fmt::format("'{}' ({})", m.name, m.file);
         c.triangles = m.mesh.triangles.size();
-        c.divergence_volume = divergence_volume(m.mesh);
         c.open_edges = topo.open_edges;
         c.inconsistent_edges = topo.inconsistent_edges;
         c.non_manifold_edges = topo.non_manifold_edges;
         c.shells = topo.shells;
-        if (c.open_edges > 0)
-            report.notes.push_back(fmt::format(
-                "mesh {} is open: {} edges belong to one triangle only (holes), so it encloses "
-                "no volume and neither value can be trusted",
-                c.label, c.open_edges));
-        if (c.inconsistent_edges > 0)
-            report.notes.push_back(fmt::format(
-                "mesh {} has inconsistent orientation: {} edges are run the same way by both "
-                "their triangles (some triangles face inwards)",
-                c.label, c.inconsistent_edges));
+        // The divergence theorem of what was measured of it: its closed shells, wound outwards.
+        for (std::size_t k = 0; k < sel.source.size(); ++k) {
+            if (sel.source[k] != m.primitive) continue;
+            const auto* shape = std::get_if<TriangleMesh>(&sel.scene.primitives[k].shape);
+            if (!shape) continue;
+            Mesh measured;
+            for (const auto& tri : shape->geometry->corners) {
+                auto first = static_cast<std::int32_t>(measured.positions.size());
+                measured.positions.insert(measured.positions.end(), tri.begin(), tri.end());
+                measured.triangles.push_back({first, first + 1, first + 2});
+            }
+            c.divergence_volume = divergence_volume(measured);
+            for (std::size_t gi = 0; gi < groups.size(); ++gi)
+                if (groups[gi].members.size() == 1 && groups[gi].members[0] == k)
+                    c.ray_cast = report.groups[gi].volume;
+        }
         report.meshes.push_back(c);
     }
-    // Where the union and the winding integral part, solids overlap (or a mesh is inside out).
+    // Where the union and the winding integral part, solids overlap.
     if (req.rule == InsideRule::winding &&
         std::abs(report.signed_volume - report.volume) >
             std::max(3.0 * report.std_error, 1e-9 * std::abs(report.volume)))
@@ -296,13 +500,23 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
             "the divergence theorem gives a mesh) is {:.9g}{}",
             report.volume, report.signed_volume,
             scene.meshes.empty() ? "" : " (overlapping shells, or a mesh that cuts itself)"));
-    if (req.map_size > 0)
-        report.map =
-            thickness_map(solids, views[0], req.map_size, req.rule, req.threads, req.cancel);
+    if (req.map_size > 0) {
+        // The map is a picture of everything measured, in one view: the first.
+        Bvh bvh = build_bvh(sel.scene.primitives);
+        std::vector<bool> surface;
+        for (const Primitive& p : sel.scene.primitives) surface.push_back(is_bare_surface(p.shape));
+        MeasuredSolids all{sel.scene, bvh, surface};
+        VolumeView view =
+            req.scene_camera ? groups[0].views[0]
+            : req.projection == VolumeProjection::parallel
+                ? fit_parallel_view(sel.scene.primitives, dirs[0], req.margin)
+                : fit_central_view(sel.scene.primitives, dirs[0], req.distance, req.margin);
+        report.map = thickness_map(all, view, req.map_size, req.rule, req.threads, req.cancel);
+    }
     if (req.convergence)
-        for (size_t i = 0; i < levels.size(); ++i)
-            report.convergence.push_back({sizes[i], levels[i].rays, mean(levels[i].volumes),
-                                          standard_error(levels[i].volumes), levels[i].seconds});
+        for (std::size_t i = 0; i < levels.size(); ++i)
+            report.convergence.push_back({sizes[i], levels[i].rays, mean(levels[i].totals),
+                                          level_error(levels[i], one_estimate), levels[i].seconds});
     return report;
 }
 

@@ -10,6 +10,7 @@
 
 #include "scene/scene.h"
 #include "volume/estimate.h"
+#include "volume/solids.h"
 #include "volume/thickness_map.h"
 #include "volume/view.h"
 
@@ -22,9 +23,13 @@ struct VolumeRequest {
     LatticeKind lattice = LatticeKind::rotated;
     bool scene_camera = false;  ///< the scene's camera instead of a fitted view
     Vec3 direction = default_view_direction();
-    int views = 1;     ///< K directions (fixed_view_directions) if > 1
+    /// K directions (fixed_view_directions) if > 1; with the scene's camera, K positions around
+    /// its look_at (cameras_around).
+    int views = 1;
     int replicas = 4;  ///< R shifted lattices per view
-    int rays = 1024;   ///< N rays along the longer side of the window
+    /// N rays along the longer side of the window. Several windows (groups of solids) share
+    /// about N² rays a lattice in proportion to their size, each at least kMinWindowRays.
+    int rays = 1024;
     bool adaptive = false;
     int split = 4;
     double margin = 1.05;         ///< fitted window over the solids' projected box
@@ -37,6 +42,16 @@ struct VolumeRequest {
     /// Polled between lattice rows and map rows; once set, measure_volume throws Cancelled.
     const std::atomic<bool>* cancel = nullptr;
 };
+
+/// A group gets at least this many rays along its window's longer side (or --rays, if fewer),
+/// about 200 through a sphere: its relative error is near 1e-3, and the groups' errors are
+/// independent.
+inline constexpr int kMinWindowRays = 16;
+
+/// A solid crossed by fewer rays than this in some lattice is measured by so few that the
+/// spread of the lattices may not show its error (and one no ray crossed is missing from the
+/// volume): the report warns.
+inline constexpr std::uint64_t kMinSolidRays = 10;
 
 /// One view's result: the mean over its replicas.
 struct ViewResult {
@@ -56,11 +71,23 @@ struct ExactPart {
 struct MeshCheck {
     std::string label;
     std::size_t triangles = 0;
+    /// Of the closed shells measured, wound outwards: what the ray cast should find for it.
     double divergence_volume = 0.0;
+    /// The ray cast of the mesh alone, where it is the only solid of its group.
+    std::optional<double> ray_cast;
     std::size_t open_edges = 0;
     std::size_t inconsistent_edges = 0;
     std::size_t non_manifold_edges = 0;
     std::size_t shells = 0;
+};
+
+/// Solids whose boxes overlap, measured in one window of their own.
+struct GroupResult {
+    std::string first;  ///< the first solid, as describe_primitive says it
+    int solids = 0;
+    int rays = 0;  ///< along its window's longer side
+    double volume = 0.0;
+    double std_error = 0.0;  ///< of the mean of its estimates
 };
 
 struct ConvergenceRow {
@@ -87,12 +114,16 @@ struct VolumeReport {
     double seconds = 0.0;
     SegmentCounts counts;  ///< over every ray of every view and replica
     std::vector<ViewResult> views;
+    /// The groups of solids, each in a window of its own (one group with --camera scene).
+    std::vector<GroupResult> groups;
     int solids = 0;
     std::vector<ExactPart> exact_parts;
     /// The closed-form total: exact when the solids do not overlap, an upper bound otherwise.
     std::optional<double> exact_sum;
     bool exact_sum_is_exact = false;  ///< the solids' bounding boxes are disjoint
-    std::vector<std::string> notes;   ///< what was left out, and why; what looks wrong
+    std::vector<LeftOut> left_out;
+    std::vector<std::string> notes;     ///< what was left out or mended, and why
+    std::vector<std::string> warnings;  ///< what may make the volume wrong beyond its error bar
     std::vector<MeshCheck> meshes;
     std::uint64_t open_rays = 0;  ///< rays that never left a solid (open surfaces)
     /// The value the convergence table compares with, and where it came from.
@@ -102,7 +133,8 @@ struct VolumeReport {
     std::optional<ThicknessMap> map;
 };
 
-/// Throws InputError for scenes with nothing to measure, unbounded solids and the guard rails.
+/// Throws InputError for scenes with nothing to measure, unbounded solids and the guard rails
+/// (a solid not wholly in view, the eye inside one).
 VolumeReport measure_volume(const Scene& scene, const VolumeRequest& request);
 
 }  // namespace strahl

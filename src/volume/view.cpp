@@ -30,14 +30,6 @@ Vec3 default_view_direction() {
 
 namespace {
 
-std::array<Vec3, 8> corners(const Bounds& b) {
-    std::array<Vec3, 8> c;
-    for (int k = 0; k < 8; ++k)
-        c[static_cast<size_t>(k)] = {k & 1 ? b.hi.x : b.lo.x, k & 2 ? b.hi.y : b.lo.y,
-                                     k & 4 ? b.hi.z : b.lo.z};
-    return c;
-}
-
 /// Half the box's diagonal, never zero (a box around a point still gets a window).
 double half_diagonal(const Bounds& b) {
     double r = 0.5 * glm::length(b.hi - b.lo);
@@ -82,7 +74,7 @@ VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& d
                 }
             continue;
         }
-        for (const Vec3& c : corners(bounds(p.shape))) {
+        for (const Vec3& c : bounds(p.shape).corners()) {
             Vec2 q{glm::dot(c, v.right), glm::dot(c, v.up)};
             plo = glm::min(plo, q);
             phi = glm::max(phi, q);
@@ -118,7 +110,7 @@ VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& di
     v.origin = box.center() - distance * r * v.forward;
     // Every corner lies in front of the eye (distance > 1): project each onto the image plane.
     double hw = 0.0, hh = 0.0;
-    for (const Vec3& p : corners(box)) {
+    for (const Vec3& p : box.corners()) {
         Vec3 q = p - v.origin;
         double depth = glm::dot(q, v.forward);
         hw = std::max(hw, std::abs(glm::dot(q, v.right)) / depth);
@@ -143,6 +135,157 @@ VolumeView scene_camera_view(const Camera& camera, int width, int height) {
     v.half_height = rig.half_height;
     v.scene_camera = true;
     return v;
+}
+
+namespace {
+
+/// The view's region in its own frame: a point at depth z (along forward) and lateral x, y is
+/// in view when z is positive (central) or not negative (parallel) and |x|, |y| are within the
+/// half extents (times z for central).
+struct ViewRegion {
+    const VolumeView& view;
+
+    bool central() const { return view.projection == VolumeProjection::central; }
+    double depth(const Vec3& p) const { return glm::dot(p - view.origin, view.forward); }
+    bool in_front(const Vec3& p) const { return central() ? depth(p) > 0.0 : depth(p) >= 0.0; }
+    bool beside(const Vec3& p) const {
+        Vec3 q = p - view.origin;
+        double scale = central() ? depth(p) : 1.0;
+        return std::abs(glm::dot(q, view.right)) > view.half_width * scale ||
+               std::abs(glm::dot(q, view.up)) > view.half_height * scale;
+    }
+
+    /// The ball lies wholly in view: in front by more than its radius, and at least its radius
+    /// inside each side of the window or of the frustum.
+    bool holds(const Vec3& c, double r) const {
+        Vec3 q = c - view.origin;
+        double z = glm::dot(q, view.forward);
+        double x = std::abs(glm::dot(q, view.right)), y = std::abs(glm::dot(q, view.up));
+        if (!central())
+            return z - r >= 0.0 && x + r <= view.half_width && y + r <= view.half_height;
+        // A side plane through the eye with inward normal (t·forward − side)/√(1 + t²).
+        auto clear = [&](double lateral, double t) {
+            return (t * z - lateral) / std::sqrt(1.0 + t * t) >= r;
+        };
+        return z - r > 0.0 && clear(x, view.half_width) && clear(y, view.half_height);
+    }
+
+    /// The points' verdict: behind if one is behind, beside if one is outside the sides.
+    template <class Points>
+    InView points(const Points& ps) const {
+        bool side = false;
+        for (const Vec3& p : ps) {
+            if (!in_front(p)) return InView::behind;
+            side = side || beside(p);
+        }
+        return side ? InView::beside : InView::inside;
+    }
+};
+
+/// The verdict of the points and ball that bound the shape, when they do not lie on it: they
+/// prove it inside, never outside.
+InView bounded_by(const ViewRegion& region, const Shape& shape) {
+    if (region.points(bounds(shape).corners()) == InView::inside) return InView::inside;
+    if (auto ball = bounding_ball(shape); ball && region.holds(ball->first, ball->second))
+        return InView::inside;
+    return InView::unknown;
+}
+
+InView csg_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t node,
+                   const Affine* to_world);
+
+/// A CSG leaf or child, placed by `to_world` (the CSG's own transform) if given.
+InView part_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t child,
+                    const Affine* to_world) {
+    if (child < 0) return csg_in_view(region, tree, -1 - child, to_world);
+    const Shape& leaf = tree.leaves[static_cast<std::size_t>(child)];
+    return to_world ? shape_in_view(region.view, transformed(leaf, *to_world))
+                    : shape_in_view(region.view, leaf);
+}
+
+/// A union lies in view if all its children do, and out of it if one does; an intersection in
+/// view if one child does; a difference if its first child does.
+InView csg_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t node,
+                   const Affine* to_world) {
+    const CsgNode& n = tree.nodes[static_cast<std::size_t>(node)];
+    if (n.op == CsgOp::subtract) {
+        InView first = part_in_view(region, tree, n.children[0], to_world);
+        return first == InView::inside ? first : InView::unknown;
+    }
+    bool all_inside = true;
+    for (std::int32_t child : n.children) {
+        InView v = part_in_view(region, tree, child, to_world);
+        if (n.op == CsgOp::intersect && v == InView::inside) return v;
+        if (n.op == CsgOp::unite && (v == InView::beside || v == InView::behind)) return v;
+        all_inside = all_inside && v == InView::inside;
+    }
+    return n.op == CsgOp::unite && all_inside ? InView::inside : InView::unknown;
+}
+
+}  // namespace
+
+InView shape_in_view(const VolumeView& view, const Shape& shape) {
+    ViewRegion region{view};
+    const auto* placed = std::get_if<Transformed>(&shape);
+    const Shape& local = placed ? *placed->shape : shape;
+    const Affine w = placed ? to_world(*placed) : Affine{};
+    std::vector<Vec3> points;
+    auto add = [&](const Vec3& p) { points.push_back(w.point(p)); };
+    // Shapes that lie within their points' hull and reach every one of them: the points'
+    // verdict is the shape's, either way (the region is convex).
+    if (const auto* b = std::get_if<Box>(&local)) {
+        for (const Vec3& c : Bounds{b->lo, b->hi}.corners()) add(c);
+    } else if (const auto* t = std::get_if<Triangle>(&local)) {
+        for (const Vec3& c : {t->v0, t->v1, t->v2}) add(c);
+    } else if (const auto* poly = std::get_if<Polygon>(&local)) {
+        for (const Vec3& c : poly->vertices) add(c);
+    } else if (const auto* mesh = std::get_if<TriangleMesh>(&local)) {
+        for (const auto& tri : mesh->geometry->corners)
+            for (const Vec3& c : tri) add(c);
+    } else if (const auto* sphere = std::get_if<Sphere>(&local); sphere && !placed) {
+        // The ball is the sphere: in view, or a point of it lies outside.
+        if (region.holds(sphere->center, sphere->radius)) return InView::inside;
+        double front = region.depth(sphere->center) - sphere->radius;
+        bool behind = front < 0.0 || (region.central() && front == 0.0);
+        return behind ? InView::behind : InView::beside;
+    } else if (const auto* csg = std::get_if<Csg>(&local)) {
+        if (bounded_by(region, shape) == InView::inside) return InView::inside;
+        return csg_in_view(region, *csg->tree, 0, placed ? &w : nullptr);
+    } else {
+        return bounded_by(region, shape);
+    }
+    return region.points(points);
+}
+
+std::vector<Camera> cameras_around(const Camera& camera, int k) {
+    std::vector<Camera> cameras;
+    if (k <= 0) return cameras;
+    cameras.push_back(camera);
+    const Vec3 from = camera.eye - camera.look_at;
+    const double distance = glm::length(from);
+    // A frame with the camera's own direction as its pole, so position 0 is the camera.
+    const Vec3 pole = from / distance;
+    Vec3 a, b;
+    frame(pole, a, b);
+    const double golden = kPi * (3.0 - std::sqrt(5.0));
+    for (int i = 1; i < k; ++i) {
+        // Heights evenly over (-1, 1), turned by the golden angle: an even spread of points.
+        double z = 1.0 - 2.0 * (static_cast<double>(i) + 0.5) / static_cast<double>(k);
+        double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+        double phi = golden * static_cast<double>(i);
+        Vec3 d = z * pole + rho * (std::cos(phi) * a + std::sin(phi) * b);
+        Camera c = camera;
+        c.eye = camera.look_at + distance * d;
+        // The camera's up, unless the new direction runs close along it: then that of the
+        // frame fitted views use.
+        if (std::abs(glm::dot(glm::normalize(camera.up), d)) >= 0.9) {
+            Vec3 right, up;
+            frame(-d, right, up);
+            c.up = up;
+        }
+        cameras.push_back(c);
+    }
+    return cameras;
 }
 
 std::vector<Vec3> fixed_view_directions(int k) {

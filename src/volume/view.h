@@ -50,6 +50,18 @@ VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& di
 /// aspect ratio is kept.
 VolumeView scene_camera_view(const Camera& camera, int width, int height);
 
+/// Whether a shape lies wholly in the view: in front of the eye (central) or of the window's
+/// plane (parallel), and within the image or window. Inside and the two outsides are proven by
+/// the shape's own points (a box's corners, a mesh's vertices) or its ball; where its box or
+/// ball only fails to prove it inside, the answer is unknown and the view's rays must tell.
+enum class InView { inside, beside, behind, unknown };
+InView shape_in_view(const VolumeView& view, const Shape& shape);
+
+/// The scene camera moved to K positions around its look_at point at its distance, the first
+/// its own, the others spread over the sphere (a spherical Fibonacci set), each looking at
+/// look_at with the camera's field of view: the coursework's average over eye positions.
+std::vector<Camera> cameras_around(const Camera& camera, int k);
+
 /// K fixed directions spread over a hemisphere (a spherical Fibonacci set; opposite directions
 /// would give the same parallel projection), the first being default_view_direction().
 std::vector<Vec3> fixed_view_directions(int k);

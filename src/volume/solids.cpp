@@ -1,0 +1,349 @@
+// Choosing the solids: planes and open surfaces out, surfaces into shells, shells wound outwards.
+#include "volume/solids.h"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <optional>
+
+#include "geometry/shape.h"
+#include "mesh/mesh_analysis.h"
+
+namespace strahl {
+
+namespace {
+
+/// Where the triangles of a group of shells came from: one mesh primitive, or the scene's lone
+/// triangles and polygons (each triangle naming its primitive).
+struct Origin {
+    const Primitive* mesh = nullptr;        ///< a mesh primitive, or null for the lone surfaces
+    std::vector<std::size_t> primitive_of;  ///< lone surfaces: each triangle's primitive
+};
+
+/// A closed shell on its way to being measured.
+struct Candidate {
+    std::size_t origin = 0;
+    std::size_t first_primitive = 0;  ///< lone surfaces: the shell's first primitive
+    std::size_t surfaces = 0;         ///< lone surfaces: how many primitives it joins
+    Mesh mesh;
+    std::size_t turned = 0;  ///< triangles turned to face like their neighbours
+    bool inside_out = false;
+    double volume = 0.0;  ///< signed, as wound (before turning it inside out)
+    Bounds box;
+    std::optional<TriangleMesh> shape;  ///< built when a containment test needs it
+};
+
+std::string mesh_name(const Scene& scene, const Primitive& p) {
+    for (const MeshInfo& m : scene.meshes)
+        if (&scene.primitives[m.primitive] == &p) {
+            if (!m.name.empty()) return fmt::format("mesh '{}' ({})", m.name, m.file);
+            return fmt::format("mesh {} at {}", m.file, to_string(p.loc));
+        }
+    return describe_primitive(p);
+}
+
+/// A shape's triangles as a mesh in world coordinates: three corners each, welded later.
+void add_corners(Mesh& mesh, const std::array<Vec3, 3>& c) {
+    auto first = static_cast<std::int32_t>(mesh.positions.size());
+    mesh.positions.insert(mesh.positions.end(), c.begin(), c.end());
+    mesh.triangles.push_back({first, first + 1, first + 2});
+}
+
+/// Appends the surface's triangles in world coordinates; returns how many.
+std::size_t add_surface(Mesh& mesh, const Shape& shape) {
+    const auto* placed = std::get_if<Transformed>(&shape);
+    const Shape& local = placed ? *placed->shape : shape;
+    Affine w = placed ? to_world(*placed) : Affine{};
+    auto world = [&](const Vec3& p) { return w.point(p); };
+    // A mirroring map turns the corners' order round, and with it the side they face.
+    const bool mirrored = glm::determinant(w.linear) < 0.0;
+    auto add = [&](Vec3 a, Vec3 b, Vec3 c) {
+        if (mirrored) std::swap(b, c);
+        add_corners(mesh, {world(a), world(b), world(c)});
+    };
+    std::size_t before = mesh.triangles.size();
+    if (const auto* t = std::get_if<Triangle>(&local)) {
+        add(t->v0, t->v1, t->v2);
+    } else if (const auto* poly = std::get_if<Polygon>(&local)) {
+        for (const auto& [a, b, c] : triangulate(poly->vertices))
+            add(poly->vertices[static_cast<std::size_t>(a)],
+                poly->vertices[static_cast<std::size_t>(b)],
+                poly->vertices[static_cast<std::size_t>(c)]);
+    } else if (const auto* m = std::get_if<TriangleMesh>(&local)) {
+        for (const auto& c : m->geometry->corners) add(c[0], c[1], c[2]);
+    }
+    return mesh.triangles.size() - before;
+}
+
+/// A point strictly inside the closed shell `outer`: the winding of its crossings before the
+/// point, along a line through it, is not zero.
+bool inside_shell(const TriangleMesh& outer, const Vec3& p) {
+    // An oblique direction: a line along an axis would run along the faces of boxy meshes.
+    static const Vec3 kDir = glm::normalize(Vec3{0.5773502691896258, 0.6180339887498949, 0.5});
+    CrossingList crossings;
+    strahl::crossings(outer, Ray{p, kDir}, crossings);
+    int winding = 0;
+    for (const Crossing& c : crossings) {
+        if (!(c.t < 0.0)) break;
+        if (c.kind == CrossingKind::enter) ++winding;
+        if (c.kind == CrossingKind::exit) --winding;
+    }
+    return winding != 0;
+}
+
+TriangleMesh shell_shape(const Mesh& mesh) {
+    std::vector<std::array<Vec3, 3>> corners;
+    corners.reserve(mesh.triangles.size());
+    for (const auto& t : mesh.triangles)
+        corners.push_back({mesh.positions[static_cast<std::size_t>(t[0])],
+                           mesh.positions[static_cast<std::size_t>(t[1])],
+                           mesh.positions[static_cast<std::size_t>(t[2])]});
+    return make_triangle_mesh(corners, {});
+}
+
+bool box_inside(const Bounds& inner, const Bounds& outer) {
+    return outer.lo.x <= inner.lo.x && outer.lo.y <= inner.lo.y && outer.lo.z <= inner.lo.z &&
+           inner.hi.x <= outer.hi.x && inner.hi.y <= outer.hi.y && inner.hi.z <= outer.hi.z;
+}
+
+/// Whether every vertex of `inner` lies inside `outer`: the shell is nested in it (shells that
+/// cross each other overlap, and are both solids).
+bool nested(Candidate& inner, Candidate& outer) {
+    if (&inner == &outer || !box_inside(inner.box, outer.box)) return false;
+    if (!outer.shape) outer.shape = shell_shape(outer.mesh);
+    return std::all_of(inner.mesh.positions.begin(), inner.mesh.positions.end(),
+                       [&](const Vec3& p) { return inside_shell(*outer.shape, p); });
+}
+
+/// Turns every shell whose outermost enclosing shell is wound inwards. A shell wound inwards
+/// inside one wound outwards is a cavity (a hollow ball's inner wall) and stays; one that no
+/// shell encloses is inside out, and so is every shell nested in it.
+void turn_inside_out_trees(std::vector<Candidate>& shells) {
+    bool any_inwards = false;
+    for (Candidate& c : shells) {
+        c.volume = divergence_volume(c.mesh);
+        for (const Vec3& p : c.mesh.positions) c.box.expand(p);
+        any_inwards = any_inwards || c.volume < 0.0;
+    }
+    if (!any_inwards) return;
+    std::vector<bool> flip(shells.size(), false);
+    for (std::size_t i = 0; i < shells.size(); ++i) {
+        // Nested shells do not cross, so those holding i form a chain: the outermost is the
+        // largest.
+        std::size_t root = i;
+        for (std::size_t j = 0; j < shells.size(); ++j)
+            if (std::abs(shells[j].volume) > std::abs(shells[root].volume) &&
+                nested(shells[i], shells[j]))
+                root = j;
+        flip[i] = shells[root].volume < 0.0;
+    }
+    for (std::size_t i = 0; i < shells.size(); ++i)
+        if (flip[i]) {
+            turn_inside_out(shells[i].mesh);
+            shells[i].inside_out = true;
+        }
+}
+
+}  // namespace
+
+std::string describe_primitive(const Primitive& p) {
+    if (!p.name.empty()) return fmt::format("'{}'", p.name);
+    return fmt::format("the {} at {}", shape_name(p.shape), to_string(p.loc));
+}
+
+SolidSelection select_solids(const Scene& scene) {
+    SolidSelection sel;
+    sel.scene.source = scene.source;
+    sel.scene.materials = scene.materials;
+
+    std::vector<Origin> origins(1);  // origins[0]: the lone triangles and polygons
+    Mesh lone;
+    std::vector<Mesh> meshes;  // per origin from 1 on
+    meshes.emplace_back();
+    for (const Primitive& p : scene.primitives) {
+        const Shape& base = untransformed(p.shape);
+        if (std::holds_alternative<Plane>(base)) {
+            sel.left_out.push_back(
+                {describe_primitive(p), "a half-space has no finite volume", p.loc, 0, 0});
+            continue;
+        }
+        Bounds box = bounds(p.shape);
+        if (box.empty()) {
+            sel.empty.push_back(
+                fmt::format("{} is empty: its parts' boxes do not overlap, so its "
+                            "volume is 0",
+                            describe_primitive(p)));
+            continue;
+        }
+        if (!box.finite())
+            throw InputError(p.loc, fmt::format("{} is unbounded, so its volume is infinite (give "
+                                                "it two ends, or leave it out)",
+                                                describe_primitive(p)));
+        if (std::holds_alternative<TriangleMesh>(base)) {
+            origins.push_back({&p, {}});
+            meshes.emplace_back();
+            add_surface(meshes.back(), p.shape);
+            continue;
+        }
+        if (is_bare_surface(p.shape)) {
+            std::size_t n = add_surface(lone, p.shape);
+            origins[0].primitive_of.insert(origins[0].primitive_of.end(), n,
+                                           static_cast<std::size_t>(&p - scene.primitives.data()));
+            continue;
+        }
+        if (!is_solid(p.shape)) {
+            sel.left_out.push_back(
+                {p.name.empty()
+                     ? fmt::format("the open {} at {}", shape_name(p.shape), to_string(p.loc))
+                     : describe_primitive(p),
+                 "an open surface encloses no volume", p.loc, 0, 0});
+            continue;
+        }
+        sel.scene.primitives.push_back(p);
+        sel.source.push_back(static_cast<std::size_t>(&p - scene.primitives.data()));
+    }
+    meshes[0] = std::move(lone);
+
+    // Every origin's shells: the open ones left out, the closed ones wound consistently.
+    std::vector<Candidate> closed;
+    std::vector<bool> intact(origins.size(), true);  // every shell closed and consistent
+    for (std::size_t o = 0; o < origins.size(); ++o) {
+        const Origin& origin = origins[o];
+        std::size_t open_shells = 0, open_edges = 0, open_triangles = 0, shells = 0;
+        for (MeshShell& shell : split_shells(meshes[o])) {
+            ++shells;
+            std::vector<std::size_t> prims;
+            if (!origin.mesh) {
+                for (std::int32_t t : shell.triangles)
+                    prims.push_back(origin.primitive_of[static_cast<std::size_t>(t)]);
+                std::sort(prims.begin(), prims.end());
+                prims.erase(std::unique(prims.begin(), prims.end()), prims.end());
+            }
+            if (!shell.closed()) {
+                intact[o] = false;
+                if (!origin.mesh) {
+                    // Lone surfaces: one note per open shell, at its first surface.
+                    const Primitive& first = scene.primitives[prims.front()];
+                    sel.left_out.push_back(
+                        {prims.size() == 1 ? describe_primitive(first)
+                                           : fmt::format("{} surfaces (the first, {})",
+                                                         prims.size(), describe_primitive(first)),
+                         fmt::format("{} not close a solid: {} edge{} belong{} to one surface "
+                                     "only",
+                                     prims.size() == 1 ? "it does" : "they do", shell.open_edges,
+                                     shell.open_edges == 1 ? "" : "s",
+                                     shell.open_edges == 1 ? "s" : ""),
+                         first.loc, prims.size(), shell.open_edges});
+                    continue;
+                }
+                ++open_shells;
+                open_edges += shell.open_edges;
+                open_triangles += shell.mesh.triangles.size();
+                continue;
+            }
+            Candidate c;
+            c.origin = o;
+            if (!origin.mesh) {
+                c.first_primitive = prims.front();
+                c.surfaces = prims.size();
+            }
+            c.mesh = std::move(shell.mesh);
+            if (shell.inconsistent_edges > 0) {
+                intact[o] = false;
+                std::optional<std::size_t> turned = orient_consistently(c.mesh);
+                if (!turned) {
+                    const std::string what =
+                        origin.mesh
+                            ? fmt::format("a shell of {} triangles of {}", c.mesh.triangles.size(),
+                                          mesh_name(scene, *origin.mesh))
+                            : fmt::format("{} surfaces (the first, {})", c.surfaces,
+                                          describe_primitive(scene.primitives[c.first_primitive]));
+                    sel.left_out.push_back(
+                        {what, "its triangles cannot be wound consistently (it is one-sided)",
+                         origin.mesh ? origin.mesh->loc : scene.primitives[c.first_primitive].loc,
+                         origin.mesh ? c.mesh.triangles.size() : c.surfaces, 0});
+                    continue;
+                }
+                c.turned = *turned;
+            }
+            closed.push_back(std::move(c));
+        }
+        if (origin.mesh && open_shells > 0)
+            sel.left_out.push_back(
+                {open_shells == shells ? mesh_name(scene, *origin.mesh)
+                                       : fmt::format("{} of the {} shells of {}", open_shells,
+                                                     shells, mesh_name(scene, *origin.mesh)),
+                 fmt::format("{} not close: {} edges belong to one triangle only (holes)",
+                             open_shells == 1 ? "it does" : "they do", open_edges),
+                 origin.mesh->loc, open_triangles, open_edges});
+    }
+
+    turn_inside_out_trees(closed);
+
+    // Meshes that needed nothing stay as they are; the rest are built anew from their closed
+    // shells, and each closed shell of lone surfaces becomes a mesh of its own.
+    std::vector<std::vector<const Candidate*>> per_origin(origins.size());
+    for (const Candidate& c : closed) {
+        if (c.inside_out) intact[c.origin] = false;
+        per_origin[c.origin].push_back(&c);
+    }
+    auto mend_notes = [&](const std::string& what, const SourceLoc& loc, std::size_t turned,
+                          std::size_t inside_out, std::size_t shells) {
+        if (turned > 0)
+            sel.mended.push_back({what,
+                                  fmt::format("{} of its triangles faced the other way from their "
+                                              "neighbours: turned to match",
+                                              turned),
+                                  loc});
+        if (inside_out > 0)
+            sel.mended.push_back(
+                {what,
+                 shells == 1 || inside_out == shells
+                     ? std::string("it is inside out (wound inwards, its signed volume is "
+                                   "negative): measured the right way round")
+                     : fmt::format("{} of its {} shells are inside out (wound inwards): measured "
+                                   "the right way round",
+                                   inside_out, shells),
+                 loc});
+    };
+    for (std::size_t o = 1; o < origins.size(); ++o) {
+        const Primitive& p = *origins[o].mesh;
+        const auto index = static_cast<std::size_t>(&p - scene.primitives.data());
+        if (intact[o] && !per_origin[o].empty()) {
+            sel.scene.primitives.push_back(p);
+            sel.source.push_back(index);
+            continue;
+        }
+        if (per_origin[o].empty()) continue;
+        std::vector<std::array<Vec3, 3>> corners;
+        std::size_t turned = 0, inside_out = 0;
+        for (const Candidate* c : per_origin[o]) {
+            for (const auto& t : c->mesh.triangles)
+                corners.push_back({c->mesh.positions[static_cast<std::size_t>(t[0])],
+                                   c->mesh.positions[static_cast<std::size_t>(t[1])],
+                                   c->mesh.positions[static_cast<std::size_t>(t[2])]});
+            turned += c->turned;
+            inside_out += c->inside_out ? 1 : 0;
+        }
+        mend_notes(mesh_name(scene, p), p.loc, turned, inside_out, per_origin[o].size());
+        Primitive mended = p;
+        mended.shape = make_triangle_mesh(corners, {});
+        sel.scene.primitives.push_back(std::move(mended));
+        sel.source.push_back(index);
+    }
+    for (const Candidate* c : per_origin[0]) {
+        const Primitive& first = scene.primitives[c->first_primitive];
+        Primitive shell = first;
+        shell.shape = shell_shape(c->mesh);
+        mend_notes(
+            fmt::format("{} surfaces (the first, {})", c->surfaces, describe_primitive(first)),
+            first.loc, c->turned, c->inside_out ? 1 : 0, 1);
+        sel.scene.primitives.push_back(std::move(shell));
+        sel.source.push_back(c->first_primitive);
+    }
+    return sel;
+}
+
+}  // namespace strahl

@@ -1,0 +1,53 @@
+// What volume mode measures of a scene: its solids, and the closed shells its surfaces form.
+// Only a closed shell encloses a volume, so lone triangles and polygons are joined into shells by
+// the edges they share (as a mesh's triangles are), and meshes are taken shell by shell; a closed
+// shell is measured, wound outwards, and an open one is left out, with the reason.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "core/diag.h"
+#include "scene/scene.h"
+
+namespace strahl {
+
+/// A part of the scene volume mode cannot measure, and why.
+struct LeftOut {
+    std::string what;  ///< "the plane at a.scene:3:1", "3 surfaces (the first, a triangle at ...)"
+    std::string reason;          ///< "a half-space has no finite volume"
+    SourceLoc loc;               ///< the statement of the (first) primitive
+    std::size_t surfaces = 0;    ///< triangles and polygons, or a mesh's triangles, left out
+    std::size_t open_edges = 0;  ///< edges of one surface only (or an odd number of them)
+};
+
+/// A closed shell whose winding was mended before it was measured.
+struct Mended {
+    std::string what;  ///< as LeftOut::what
+    std::string how;   ///< "it was inside out (wound inwards): measured the right way round"
+    SourceLoc loc;
+};
+
+struct SolidSelection {
+    /// The primitives to measure: solids as the scene has them, meshes whose every shell is
+    /// closed and wound outwards as they are, and every other closed shell as a mesh of its own
+    /// (at the statement of its first primitive).
+    Scene scene;
+    /// For each primitive measured, the index of its (first) primitive in the input scene.
+    std::vector<std::size_t> source;
+    std::vector<LeftOut> left_out;
+    std::vector<Mended> mended;
+    /// Solids that are empty (an intersection whose parts' boxes do not overlap): volume 0,
+    /// known without a ray.
+    std::vector<std::string> empty;
+};
+
+/// Throws InputError for an unbounded solid, at its statement. Leaves out planes (a half-space),
+/// open cylinders and cones, and open shells; an empty result is for the caller to refuse.
+SolidSelection select_solids(const Scene& scene);
+
+/// "'name'" for a named primitive, or "the sphere at a.scene:3:1".
+std::string describe_primitive(const Primitive& p);
+
+}  // namespace strahl
