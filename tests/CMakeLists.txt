@@ -53,6 +53,7 @@ add_executable(strahl_image_tests
     test_camera_convention.cpp
     test_golden_images.cpp
     test_image_io.cpp
+    test_spd_glass.cpp
 )
 target_link_libraries(strahl_image_tests PRIVATE strahl_core strahl_io OpenImageIO::OpenImageIO
     strahl_test_main strahl_options)

@@ -146,6 +146,7 @@ TEST_CASE("nff: f maps onto the Whitted material", "[nff]") {
     REQUIRE(s.primitives.size() == 4);
     CHECK(s.primitives[0].material == 0);
     CHECK(s.materials[0].name == "default");
+    CHECK(s.materials[0].ambient == 0.1);  // NFF's Ka, below, for it too
 
     const Material& opaque = material_of(s, 1);
     CHECK(opaque.color == Color{1.0, 0.9, 0.7});
@@ -156,6 +157,7 @@ TEST_CASE("nff: f maps onto the Whitted material", "[nff]") {
     CHECK(opaque.transparency == 0.0);
     CHECK(opaque.ior == Material{}.ior);  // ior 0 with T = 0 is ignored
     CHECK_FALSE(opaque.fresnel);          // fixed weights, no Fresnel split
+    CHECK(opaque.ambient == 0.1);         // NFF has no Ka; SPD's own reader takes 0.1
     CHECK(opaque.loc.line == 9);
 
     const Material& glass = material_of(s, 2);
@@ -167,6 +169,7 @@ TEST_CASE("nff: f maps onto the Whitted material", "[nff]") {
     CHECK(glass.transparency == 0.5);
     CHECK(glass.ior == 1.33);  // T > 0: the ior counts
     CHECK_FALSE(glass.fresnel);
+    CHECK(glass.ambient == 0.1);  // whatever Kd and T are
     // An f applies to every object after it, until the next f.
     CHECK(s.primitives[3].material == s.primitives[2].material);
     CHECK(s.primitives[2].material != s.primitives[1].material);
@@ -415,4 +418,18 @@ TEST_CASE("nff: the SPD scenes load with the right primitives", "[nff][spd]") {
             if (const auto* c = std::get_if<Cylinder>(&p.shape))
                 CHECK(c->kind == CylinderKind::open);
     }
+}
+
+TEST_CASE("nff: SPD's mount and gears load with the right primitives", "[nff][spd]") {
+    std::vector<std::string> warnings;
+    Scene mount = load_scene(spd_scene("mount.nff").string(), &warnings);  // size 4
+    CHECK(count_of<Sphere>(mount) == 4);
+    CHECK(count_of<Triangle>(mount) == 512);
+    CHECK(mount.primitives.size() == 516);
+    CHECK(mount.lights.size() == 1);
+    Scene gears = load_scene(spd_scene("gears-s4.nff").string(), &warnings);
+    CHECK(count_of<Polygon>(gears) == 9345);  // faces are concave 144-gons, sides are squares
+    CHECK(gears.primitives.size() == 9345);
+    CHECK(gears.lights.size() == 5);
+    CHECK(warnings.empty());
 }

@@ -1,4 +1,5 @@
-// strahl's ray counts on SPD's balls and rings are within 10% of SPD's published counts.
+// strahl's ray counts on SPD's balls, rings, gears and mount are within 10% of SPD's published
+// counts: the eye rays that hit, and the reflected, refracted and shadow rays.
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <sstream>
@@ -26,9 +27,15 @@ struct PublishedCounts {
     std::uint64_t shadow;
 };
 
-// SPD Readme statistics table, default sizes: balls -s 4 (7382 primitives), rings -s 7 (8401).
+// SPD Readme statistics table, default sizes: balls -s 4 (7382 primitives), rings -s 7 (8401),
+// gears -s 4 (9345), mount -s 6 (8196). `eye` counts the eye rays that hit something.
+// scenes/spd/mount.nff is mount at size 4 (512 triangles and the 4 glass spheres): the counts
+// follow the mountain's outline and the spheres, which size 4 already has, so it is held to the
+// size-6 figures.
 constexpr PublishedCounts kBallsPublished{263169, 175095, 0, 954368};
 constexpr PublishedCounts kRingsPublished{263169, 315236, 0, 1085002};
+constexpr PublishedCounts kGearsPublished{245086, 304643, 207564, 2246955};
+constexpr PublishedCounts kMountPublished{173125, 354769, 354769, 412922};
 
 double relative_difference(std::uint64_t measured, std::uint64_t published) {
     return (static_cast<double>(measured) - static_cast<double>(published)) /
@@ -61,14 +68,19 @@ RayCounts render_counts(const std::string& relative_path) {
 void check_against_published(const std::string& relative_path, const PublishedCounts& published) {
     const RayCounts counts = render_counts(relative_path);
     INFO(relative_path);
-    INFO(describe("camera", counts.camera, published.eye));
+    INFO(describe("camera hits", counts.camera_hits, published.eye));
     INFO(describe("shadow", counts.shadow, published.shadow));
     INFO(describe("reflection", counts.reflection, published.reflect));
     INFO(describe("refraction", counts.refraction, published.refract));
-    CHECK(within_tolerance(counts.camera, published.eye));
+    CHECK(counts.camera == static_cast<std::uint64_t>(kCornerRays * kCornerRays));
+    CHECK(within_tolerance(counts.camera_hits, published.eye));
     CHECK(within_tolerance(counts.shadow, published.shadow));
     CHECK(within_tolerance(counts.reflection, published.reflect));
-    CHECK(counts.refraction == published.refract);
+    // No transmitter, no refracted ray; otherwise within the tolerance too.
+    if (published.refract == 0)
+        CHECK(counts.refraction == 0);
+    else
+        CHECK(within_tolerance(counts.refraction, published.refract));
 }
 
 }  // namespace
@@ -79,4 +91,14 @@ TEST_CASE("spd counts: balls size 4 is within 10% of the published ray counts", 
 
 TEST_CASE("spd counts: rings size 7 is within 10% of the published ray counts", "[spd]") {
     check_against_published("scenes/spd/rings-s7.nff", kRingsPublished);
+}
+
+TEST_CASE("spd counts: gears size 4 is within 10% of the published ray counts", "[spd]") {
+    // Its glass has Ks 0, yet SPD counts more reflected rays than eye rays that hit: every
+    // transmitter spawns a reflected ray (docs/nff.md).
+    check_against_published("scenes/spd/gears-s4.nff", kGearsPublished);
+}
+
+TEST_CASE("spd counts: mount size 4 is within 10% of the published ray counts", "[spd]") {
+    check_against_published("scenes/spd/mount.nff", kMountPublished);
 }

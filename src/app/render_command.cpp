@@ -131,9 +131,9 @@ int run_render(const RenderArgs& args) {
         rays_per_second / 1e6);
     if (args.stats) {
         fmt::print(
-            "rays\n  camera      {:>14}\n  shadow      {:>14}\n  reflection  {:>14}\n"
-            "  refraction  {:>14}\n  total       {:>14}\n",
-            c.camera, c.shadow, c.reflection, c.refraction, c.total());
+            "rays\n  camera      {:>14}\n  camera hits {:>14}\n  shadow      {:>14}\n"
+            "  reflection  {:>14}\n  refraction  {:>14}\n  total       {:>14}\n",
+            c.camera, c.camera_hits, c.shadow, c.reflection, c.refraction, c.total());
         fmt::print(
             "time\n  load        {:>10.3f} s\n  build       {:>10.3f} s\n"
             "  render      {:>10.3f} s\n  write       {:>10.3f} s\n",

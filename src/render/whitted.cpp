@@ -123,8 +123,10 @@ Shading begin_shading(const Scene& scene, const Ray& ray, const Hit& hit) {
 
 /// The secondary rays a hit spawns and their weights: the transparent share split between
 /// reflection and refraction by Fresnel (unless the material asks for fixed weights); on total
-/// internal reflection all of it is reflected. A ray whose weight in the pixel would fall
-/// below the cutoff is not cast.
+/// internal reflection all of it is reflected. A transparent surface always casts its
+/// reflected ray, even at weight 0 (fixed weights with reflect 0): SPD counts it so (its rule 8:
+/// rays hitting transmitters spawn reflection rays), and the ray adds nothing to the image. A
+/// ray whose weight in the pixel would fall below the cutoff is not cast.
 struct Bounces {
     double w_reflect = 0.0;
     double w_refract = 0.0;
@@ -153,7 +155,7 @@ Bounces bounces(const Scene& scene, const Shading& s, double weight) {
         b.total_internal_reflection = !refracted;
     }
     const double cutoff = scene.image.cutoff;
-    if (b.w_reflect > 0.0 && weight * b.w_reflect >= cutoff) {
+    if ((b.w_reflect > 0.0 || m.transparency > 0.0) && weight * b.w_reflect >= cutoff) {
         Vec3 dir = reflect(s.d, sp.shading);
         b.reflected = Ray{offset_origin(sp.point, sp.facing, dir), dir};
     }
@@ -182,6 +184,7 @@ Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
         if (record) record->result = scene.image.background;
         return scene.image.background;
     }
+    if (depth == 1) ++ctx.counts.camera_hits;
     const Shading s = begin_shading(scene, ray, *hit);
     if (record) {
         record->hit = true;
@@ -209,8 +212,11 @@ void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,
     Shading shading[kRayPacket];
     Color direct[kRayPacket];
     std::fill(direct, direct + kRayPacket, Color{0.0});
-    for (int r = 0; r < count; ++r)
-        if (hits[r]) shading[r] = begin_shading(scene, rays[r], *hits[r]);
+    for (int r = 0; r < count; ++r) {
+        if (!hits[r]) continue;
+        shading[r] = begin_shading(scene, rays[r], *hits[r]);
+        if (depth == 1) ++ctx.counts.camera_hits;
+    }
     // Light by light, the shadow rays of the packet's hits walk together. (The arrays are
     // made once, not zeroed again for each light: each light writes the entries it reads.)
     ShadowSetup setup[kRayPacket];

@@ -22,6 +22,11 @@ namespace {
 
 constexpr int kMaxPolygonVertices = 1 << 20;
 
+// Ka: NFF has none; SPD's own reader (readnff.c) takes 0.1 for every material. The full ambient
+// term would add half of white at each surface a ray crosses, and SPD's glass would clip to
+// white (docs/nff.md).
+constexpr double kAmbient = 0.1;
+
 constexpr std::array<std::string_view, 8> kKeywords{"v", "b", "l", "f", "c", "s", "p", "pp"};
 
 class NffReader {
@@ -31,6 +36,7 @@ public:
     Scene read(std::vector<std::string>* warnings) {
         scene_.source = name_;
         scene_.materials.push_back(default_material());
+        scene_.materials[0].ambient = kAmbient;  // for objects before the first f
         scene_.image.samples = 1;
         scene_.image.max_depth = 5;  // SPD: depth 5, counting the eye ray
         while (peek().kind != TokenKind::end) statement();
@@ -198,7 +204,7 @@ private:
                                      ior_token.text);
             m.ior = ior;
         }
-        m.ambient = 1.0;
+        m.ambient = kAmbient;
         m.name = "f#" + std::to_string(scene_.materials.size());
         scene_.materials.push_back(m);
         material_ = static_cast<int>(scene_.materials.size()) - 1;
