@@ -123,6 +123,31 @@ TEST_CASE("a bad scene is exit 2 with file:line:col, and no file is created or t
     CHECK(box.read("out.png") == "precious");
 }
 
+TEST_CASE("an NFF file without a viewpoint: volume measures it, render refuses it", "[cli]") {
+    Sandbox box;
+    // A unit sphere and one of radius 1/2: 4/3 pi (1 + 1/8) = 1.5 pi in all.
+    box.write("balls.nff", "s 0 0 0 1\ns 3 0 0 0.5\n");
+    Result volume = box.run(strahl("volume balls.nff --rays 256"));
+    CHECK(volume.code == 0);
+    CHECK(volume.err.empty());
+    CHECK(has_line(volume.out, R"(\s+solids\s+2 measured)"));
+    CHECK(has_line(volume.out, R"(\s+closed form\s+4\.71238898 .*)"));
+    Result ray = box.run(strahl("ray balls.nff --from -5 0 0 --to 0 0 0"));
+    CHECK(ray.code == 0);
+    CHECK(has_line(ray.out, R"(\s+t = 0\.8\s+enter .*)"));
+    // A fitted view needs no camera, the scene's own does.
+    const std::string no_v =
+        "balls.nff:1:1: error: NFF file has no viewpoint: add a 'v' entity (from, at, up, "
+        "angle, hither, resolution)\n";
+    Result scene_camera = box.run(strahl("volume balls.nff --camera scene"));
+    CHECK(scene_camera.code == 2);
+    CHECK(scene_camera.err == no_v);
+    Result render = box.run(strahl("render balls.nff -o balls.png"));
+    CHECK(render.code == 2);
+    CHECK(render.err == no_v);
+    CHECK_FALSE(box.exists("balls.png"));
+}
+
 TEST_CASE("a missing scene or an unknown image format is exit 2", "[cli]") {
     Sandbox box;
     Result missing = box.run(strahl("render nowhere.scene"));

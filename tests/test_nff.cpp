@@ -1,6 +1,6 @@
 // The NFF reader: viewpoint, background, lights (SPD's intensity rule), `f` materials, every
 // entity kind, comments, golden diagnostics for malformed files (tests/data/bad-nff), and the
-// primitive counts of the SPD scenes in scenes/spd.
+// primitive counts of the SPD scenes in scenes/spd; a file without `v` where no camera is needed.
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -368,6 +368,20 @@ TEST_CASE("nff: a few errors spelled out", "[nff]") {
     CHECK(read_error(kView + "{\n") ==
           "t.nff:8:1: error: expected an NFF keyword (v b l f c s p "
           "pp), found '{'");
+}
+
+TEST_CASE("nff: a file without a viewpoint is read when no camera is needed", "[nff]") {
+    const std::string spheres = "s 0 0 0 1\ns 3 0 0 0.5\n";
+    Scene s = read_nff(spheres, "t.nff", nullptr, false);
+    CHECK_FALSE(s.has_camera);
+    CHECK(count_of<Sphere>(s) == 2);
+    CHECK(read_nff(kView + spheres, "t.nff", nullptr, false).has_camera);
+    CHECK(read(kView + spheres).has_camera);
+    // Through load_scene too, which volume mode calls so.
+    CHECK_FALSE(load_scene_from_string(spheres, "mem.nff", nullptr, false).has_camera);
+    CHECK(read_error(spheres) ==
+          "t.nff:1:1: error: NFF file has no viewpoint: add a 'v' entity (from, at, up, angle, "
+          "hither, resolution)");
 }
 
 TEST_CASE("nff: every bad file gives its expected message", "[nff]") {

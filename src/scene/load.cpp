@@ -84,7 +84,7 @@ syntax::File read_include(const std::string& path, const SourceLoc& include_loc)
 Scene build(Format format, std::string_view text, const std::string& name,
             std::vector<std::string>* warnings, bool camera_required) {
     Scene scene = format == Format::nff
-                      ? read_nff(text, name, warnings)
+                      ? read_nff(text, name, warnings, camera_required)
                       : build_scene(parse_text(text, name), read_include, warnings);
     if (camera_required && !scene.has_camera)
         throw InputError(SourceLoc{name, 1, 1},

@@ -33,14 +33,15 @@ class NffReader {
 public:
     NffReader(std::string_view text, const std::string& name) : tokens_(text, name), name_(name) {}
 
-    Scene read(std::vector<std::string>* warnings) {
+    Scene read(std::vector<std::string>* warnings, bool camera_required) {
         scene_.source = name_;
         scene_.materials.push_back(default_material());
         scene_.materials[0].ambient = kAmbient;  // for objects before the first f
         scene_.image.samples = 1;
         scene_.image.max_depth = 5;  // SPD: depth 5, counting the eye ray
         while (peek().kind != TokenKind::end) statement();
-        if (!have_view_)
+        scene_.has_camera = have_view_;
+        if (!have_view_ && camera_required)
             throw InputError(SourceLoc{name_, 1, 1},
                              "NFF file has no viewpoint: add a 'v' entity (from, at, up, angle, "
                              "hither, resolution)");
@@ -298,8 +299,9 @@ private:
 
 }  // namespace
 
-Scene read_nff(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
-    return NffReader(text, name).read(warnings);
+Scene read_nff(std::string_view text, const std::string& name, std::vector<std::string>* warnings,
+               bool camera_required) {
+    return NffReader(text, name).read(warnings, camera_required);
 }
 
 }  // namespace strahl
