@@ -190,6 +190,36 @@ TEST_CASE("cylinder, capped: lines parallel to the axis", "[cylinder]") {
     }
 }
 
+TEST_CASE("cylinder, capped: the slab between the cap planes bounds the side", "[cylinder]") {
+    // kCapped is the unit cylinder from z = 0 to z = 2. Each line below crosses the infinite
+    // side, but only where it lies outside the slab 0 <= z <= 2, so the capped solid is missed.
+    SECTION("lines across the axis above the top cap and below the base") {
+        for (double z : {2.5, -0.5}) {
+            CAPTURE(z);
+            Ray line{Vec3{-5.0, 0.0, z}, Vec3{1.0, 0.0, 0.0}};
+            CHECK_FALSE(first_hit(kCapped, line, Range::universe()));
+            CHECK(crossings_of(kCapped, line).empty());
+        }
+    }
+    SECTION("an oblique line that meets the side only above the top") {
+        // z = 2.1 + 0.01 t: at the side (t = 4 and 6) z is 2.14 and 2.16; in the slab t < -10.
+        Ray line{Vec3{-5.0, 0.0, 2.1}, Vec3{1.0, 0.0, 0.01}};
+        CHECK_FALSE(first_hit(kCapped, line, Range::universe()));
+        CHECK(crossings_of(kCapped, line).empty());
+    }
+    SECTION("the same across the axis within the slab: the side, one radius each way") {
+        Ray line{Vec3{-5.0, 0.0, 1.5}, Vec3{1.0, 0.0, 0.0}};
+        auto hit = first_hit(kCapped, line, Range::forward());
+        REQUIRE(hit);
+        CHECK(hit->part == Part::surface);
+        CHECK_THAT(hit->t, WithinAbs(4.0, kExact));
+        CrossingList x = crossings_of(kCapped, line);
+        REQUIRE(x.size() == 2);
+        CHECK_THAT(x[0].t, WithinAbs(4.0, kExact));
+        CHECK_THAT(x[1].t, WithinAbs(6.0, kExact));
+    }
+}
+
 TEST_CASE("cylinder, capped: a ray along an oblique axis from inside leaves by the top cap",
           "[cylinder]") {
     // The ray's direction is the axis as a scene computes it (top - base, scaled), so it is

@@ -107,6 +107,18 @@ TEST_CASE("optics: Schlick's reflectance", "[optics]") {
         CHECK_THAT(schlick_reflectance(1.0, 1.0, 1.33),
                    WithinAbs(std::pow(0.33 / 2.33, 2.0), kExact));
     }
+    SECTION("between the ends it is R0 + (1 - R0)(1 - cos)^5") {
+        for (double c : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+            CAPTURE(c);
+            const double fifth = (1.0 - c) * (1.0 - c) * (1.0 - c) * (1.0 - c) * (1.0 - c);
+            CHECK_THAT(schlick_reflectance(c, 1.0, kGlass),
+                       WithinAbs(r0 + (1.0 - r0) * fifth, kExact));
+        }
+        // From inside it takes the transmitted angle: a sine of 0.6 in glass is 0.9 in air.
+        const double cos_air = std::sqrt(1.0 - 0.81);
+        CHECK_THAT(schlick_reflectance(0.8, kGlass, 1.0),
+                   WithinAbs(r0 + (1.0 - r0) * std::pow(1.0 - cos_air, 5.0), kExact));
+    }
     SECTION("grazing incidence reflects everything") {
         CHECK_THAT(schlick_reflectance(0.0, 1.0, kGlass), WithinAbs(1.0, kExact));
     }

@@ -1,6 +1,7 @@
 // Whitted shading through trace() on tiny scenes built in code: ambient, Lambert, shadows
-// (opaque and transparent), mirrors, glass with Fresnel, the depth limit and Phong highlights;
-// and trace_rays() with the shadow cache against trace() alone.
+// (opaque and transparent, ending at the light), mirrors, glass with Fresnel and Snell's law,
+// glass with fixed weights, the depth limit and Phong highlights; and trace_rays() with the
+// shadow cache against trace() alone.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -18,6 +19,9 @@ using Catch::Matchers::WithinAbs;
 namespace {
 
 constexpr double kExact = 1e-12;  // colours that are exact up to a few roundings
+// A secondary ray starts off the surface (kOffsetRel), which moves where it lands by about as
+// much relative to the scene: angles there are this close.
+constexpr double kAfterOffset = 1e-8;
 
 /// An empty scene: black background, no ambient light, no lights, no materials yet.
 Scene empty_scene() {
@@ -147,6 +151,13 @@ TEST_CASE("shading: shadows", "[shading]") {
         RayCounts counts;
         CHECK(near(shade(s, low, counts), ambient_part + 0.5 * direct_part));
     }
+    SECTION("a ball beyond the light casts no shadow: the shadow ray ends at the light") {
+        // On the line from (3, 0, 0) through the light, as far again past it.
+        add_shape(s, Sphere{Vec3{-3.0, 8.0, 0.0}, 0.5}, add_material(s, matte(Color{1.0}, 1.0)));
+        RayCounts counts;
+        CHECK(near(shade(s, down, counts), ambient_part + direct_part));
+        CHECK(counts.shadow == 1);
+    }
     SECTION("a light behind the surface casts no shadow ray at all") {
         s.lights[0].position = Vec3{0.0, -4.0, 0.0};
         RayCounts counts;
@@ -204,6 +215,7 @@ TEST_CASE("shading: a perfect mirror shows what it faces", "[shading]") {
         CHECK(near(shade(s, ray, counts), wall_colour));
         CHECK(counts.reflection == 1);
         CHECK(counts.refraction == 0);
+        CHECK(counts.camera_hits == 1);  // the camera ray's; the reflected ray's is not one
     }
     SECTION("at max_depth 1 the camera ray spawns no reflection") {
         s.image.max_depth = 1;
@@ -246,6 +258,32 @@ TEST_CASE("shading: a glass ball splits light by Fresnel", "[shading]") {
         Color c = shade(s, Ray{Vec3{0.0, 0.6, -5.0}, Vec3{0.0, 0.0, 1.0}}, counts);
         CHECK(near(c, (r0 + (1.0 - r0) * std::pow(0.2, 5.0)) * sky));
     }
+    SECTION("the refracted rays bend by Snell's law, n1 sin(t1) = n2 sin(t2), in and out") {
+        // The ray meets the ball at (0, 0.6, -0.8): sin = 0.6 outside, 0.4 inside.
+        s.image.max_depth = 3;
+        RayCounts counts;
+        TraceContext ctx{s, counts};
+        ShadingRecord record;
+        trace(ctx, Ray{Vec3{0.0, 0.6, -5.0}, Vec3{0.0, 0.0, 1.0}}, 1, 1.0, &record);
+        auto refracted = [](const ShadingRecord& r) -> const ShadingRecord* {
+            for (const auto& [w, child] : r.children)
+                if (child->kind == ShadingRecord::Kind::refraction) return child.get();
+            return nullptr;
+        };
+        // The sine of the angle between a ray and a surface normal.
+        auto sine = [](const Ray& ray, const Vec3& normal) {
+            return glm::length(glm::cross(glm::normalize(ray.dir), normal));
+        };
+        const ShadingRecord* in = refracted(record);
+        REQUIRE(in);
+        CHECK_THAT(sine(record.ray, record.normal), WithinAbs(0.6, kExact));
+        CHECK_THAT(sine(in->ray, record.normal), WithinAbs(0.4, kExact));  // 1 · 0.6 = 1.5 · 0.4
+        // At the back surface the ray meets the normal at 0.4 again, and leaves at 0.6.
+        const ShadingRecord* out = refracted(*in);
+        REQUIRE(out);
+        CHECK_THAT(sine(in->ray, in->normal), WithinAbs(0.4, kAfterOffset));
+        CHECK_THAT(sine(out->ray, in->normal), WithinAbs(0.6, kAfterOffset));
+    }
     SECTION("inside the glass beyond the critical angle everything is reflected") {
         // From (0, 0.9, 0) along +z the ray meets the surface 64° from its normal (> 41.8°).
         s.image.max_depth = 2;
@@ -253,6 +291,41 @@ TEST_CASE("shading: a glass ball splits light by Fresnel", "[shading]") {
         shade(s, Ray{Vec3{0.0, 0.9, 0.0}, Vec3{0.0, 0.0, 1.0}}, counts);
         CHECK(counts.reflection == 1);
         CHECK(counts.refraction == 0);
+    }
+}
+
+TEST_CASE("shading: glass with fixed weights and no reflect still casts its reflected ray",
+          "[shading]") {
+    // SPD's rule (NFF's weights, gears' glass): every hit on a transmitter spawns a reflected
+    // ray, which at weight 0 adds nothing to the colour.
+    Scene s = empty_scene();
+    const Color sky{0.3, 0.6, 0.9};
+    s.image.background = sky;
+    s.image.max_depth = 3;
+    Material glass = matte(Color{1.0}, 0.0);
+    glass.transparency = 1.0;
+    glass.ior = 1.5;
+    glass.fresnel = false;
+    add_shape(s, Sphere{Vec3{0.0}, 1.0}, add_material(s, glass));
+    const Ray ray{Vec3{0.0, 0.3, -5.0}, Vec3{0.0, 0.0, 1.0}};
+    RayCounts counts;
+    CHECK(near(shade(s, ray, counts), sky));  // in and out at weight 1: the sky
+    CHECK(counts.refraction == 2);
+    CHECK(counts.reflection == 2);  // off the front, and inside off the back
+    RayCounts recorded;
+    TraceContext ctx{s, recorded};
+    ShadingRecord record;
+    trace(ctx, ray, 1, 1.0, &record);
+    REQUIRE(record.children.size() == 2);
+    CHECK(record.children[0].second->kind == ShadingRecord::Kind::reflection);
+    CHECK(record.children[0].first == 0.0);
+
+    SECTION("a cutoff skips it, as any ray too weak for the pixel") {
+        s.image.cutoff = 1e-3;
+        RayCounts cut;
+        CHECK(near(shade(s, ray, cut), sky));
+        CHECK(cut.reflection == 0);
+        CHECK(cut.refraction == 2);
     }
 }
 
