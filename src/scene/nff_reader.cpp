@@ -22,19 +22,26 @@ namespace {
 
 constexpr int kMaxPolygonVertices = 1 << 20;
 
+// Ka: NFF has none; SPD's own reader (readnff.c) takes 0.1 for every material. The full ambient
+// term would add half of white at each surface a ray crosses, and SPD's glass would clip to
+// white (docs/nff.md).
+constexpr double kAmbient = 0.1;
+
 constexpr std::array<std::string_view, 8> kKeywords{"v", "b", "l", "f", "c", "s", "p", "pp"};
 
 class NffReader {
 public:
     NffReader(std::string_view text, const std::string& name) : tokens_(text, name), name_(name) {}
 
-    Scene read(std::vector<std::string>* warnings) {
+    Scene read(std::vector<std::string>* warnings, bool camera_required) {
         scene_.source = name_;
         scene_.materials.push_back(default_material());
+        scene_.materials[0].ambient = kAmbient;  // for objects before the first f
         scene_.image.samples = 1;
         scene_.image.max_depth = 5;  // SPD: depth 5, counting the eye ray
         while (peek().kind != TokenKind::end) statement();
-        if (!have_view_)
+        scene_.has_camera = have_view_;
+        if (!have_view_ && camera_required)
             throw InputError(SourceLoc{name_, 1, 1},
                              "NFF file has no viewpoint: add a 'v' entity (from, at, up, angle, "
                              "hither, resolution)");
@@ -198,7 +205,7 @@ private:
                                      ior_token.text);
             m.ior = ior;
         }
-        m.ambient = 1.0;
+        m.ambient = kAmbient;
         m.name = "f#" + std::to_string(scene_.materials.size());
         scene_.materials.push_back(m);
         material_ = static_cast<int>(scene_.materials.size()) - 1;
@@ -292,8 +299,9 @@ private:
 
 }  // namespace
 
-Scene read_nff(std::string_view text, const std::string& name, std::vector<std::string>* warnings) {
-    return NffReader(text, name).read(warnings);
+Scene read_nff(std::string_view text, const std::string& name, std::vector<std::string>* warnings,
+               bool camera_required) {
+    return NffReader(text, name).read(warnings, camera_required);
 }
 
 }  // namespace strahl
