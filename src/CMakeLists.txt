@@ -10,8 +10,13 @@ add_library(strahl_core STATIC
     core/parallel.cpp
     core/worker_pool.cpp
     core/zeroed_pages.cpp
-    geometry/box.cpp
+    explain/explanation.cpp
+    explain/piece_category.cpp
+    explain/pixel_ray.cpp
+    explain/probe.cpp
+    explain/ray_figure.cpp
     explain/ray_path.cpp
+    geometry/box.cpp
     geometry/cone.cpp
     geometry/csg.cpp
     geometry/cylinder.cpp

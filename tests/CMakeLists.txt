@@ -20,6 +20,7 @@ add_executable(strahl_tests
     test_cylinder.cpp
     test_diagnostics.cpp
     test_determinism.cpp
+    test_explain.cpp
     test_lexer.cpp
     test_mesh_analysis.cpp
     test_mesh_io.cpp

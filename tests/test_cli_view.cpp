@@ -1,7 +1,8 @@
 // `strahl view` as a user and a script meet it: --help, exit 2 for a bad scene before any
 // window, exit 1 with a hint without a display, and under a virtual display (xvfb-run) the
-// refinement steps, the final screenshot against `strahl render`, and reloading an edited
-// scene. Other commands never load GLFW or OpenGL.
+// refinement steps, the final screenshot against `strahl render`, reloading an edited scene,
+// and a mouse click (sent by xdotool) explaining its pixel. Other commands never load GLFW or
+// OpenGL.
 #include <catch2/catch.hpp>
 #include <regex>
 #include <string>
@@ -53,9 +54,10 @@ TEST_CASE("view: --help lists every flag and the keys", "[view]") {
     CHECK_THAT(top.out, Catch::Contains("view"));
     Result h = box.run(strahl("view --help"));
     REQUIRE(h.code == 0);
-    for (const char* item : {"--width", "--height", "--spp", "--max-depth", "--threads",
-                             "--save-as", "--frames", "--screenshot", "orbit", "pan", "zoom",
-                             "camera statement", "reload", "thickness", "Esc", "strahl render"})
+    for (const char* item :
+         {"--width", "--height", "--spp", "--max-depth", "--threads", "--save-as", "--frames",
+          "--screenshot", "left click", "explain the pixel's ray", "orbit", "pan", "zoom",
+          "camera statement", "reload", "thickness", "Esc", "strahl render"})
         CHECK_THAT(h.out, Catch::Contains(item));
 }
 
@@ -150,4 +152,42 @@ TEST_CASE("view: an edit with an error is reported and the viewer keeps running"
     CHECK_THAT(r.out, Catch::Contains("still-running"));
     CHECK_THAT(r.out, Catch::Contains("live.scene:10:"));
     CHECK_THAT(r.out, Catch::Contains(": error: "));
+}
+
+TEST_CASE("view: a click explains its pixel as strahl ray --pixel does, a drag does not",
+          "[view]") {
+    Sandbox box;
+    box.write("live.scene", kScene);
+    {
+        Result which = box.run("command -v xdotool");
+        INFO("xdotool is missing: install it (tools/install-deps.sh)");
+        REQUIRE(which.code == 0);
+    }
+    // The window shows the 64x48 image enlarged; pixel (10, 30) is at the same fraction of the
+    // window's size, whatever size the window got. The click goes first, while the camera is
+    // the scene's; then a drag, which orbits and must print nothing.
+    box.write(
+        "click.sh",
+        strahl("view live.scene") +
+            " >out.txt 2>err.txt &\n"
+            "pid=$!\n"
+            "for i in $(seq 200); do\n"
+            "    wid=$(xdotool search --name 'strahl view' 2>/dev/null | head -n 1)\n"
+            "    [ -n \"$wid\" ] && break; sleep 0.1\n"
+            "done\n"
+            "eval $(xdotool getwindowgeometry --shell $wid)\n"
+            "x=$(( (2 * 10 + 1) * WIDTH / 128 )); y=$(( (2 * 30 + 1) * HEIGHT / 96 ))\n"
+            "xdotool mousemove --window $wid $x $y click 1\n"
+            "for i in $(seq 200); do grep -q 'as rendered' out.txt && break; sleep 0.1; done\n"
+            "xdotool mousedown 1 mousemove_relative 40 0 mousemove_relative 40 10 mouseup 1\n"
+            "sleep 1\n"
+            "kill $pid && echo still-running\n"
+            "wait $pid\n");
+    Result r = box.run(on_virtual_display(box, "sh click.sh"));
+    INFO(r.out << r.err << box.read("err.txt"));
+    CHECK_THAT(r.out, Catch::Contains("still-running"));
+    std::string shown = box.read("out.txt");
+    Result ray = box.run(strahl("ray live.scene --pixel 10 30"));
+    REQUIRE(ray.code == 0);
+    CHECK(shown == ray.out);
 }

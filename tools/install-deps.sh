@@ -10,8 +10,10 @@ packages=(
     libglm-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
     libtinyobjloader-dev libglfw3-dev libgl-dev
     # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), script (a terminal for
-    # the progress-bar test), a virtual display
-    catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0
+    # the progress-bar test), a virtual display, xdotool (clicks in strahl view), xmllint (the
+    # SVG figure is well-formed XML)
+    catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool
+    libxml2-utils
     # tools/: benchmarks and plots, the reference renderer, fuzzing
     libbenchmark-dev povray python3 python3-matplotlib time clang libclang-rt-14-dev
 )

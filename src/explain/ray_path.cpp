@@ -9,6 +9,46 @@
 
 namespace strahl {
 
+std::vector<RayPiece> ray_pieces(const LineSegments& line, const CrossingList& ahead,
+                                 double speed) {
+    std::vector<RayPiece> pieces;
+    auto piece = [&](PieceCategory cat, double t0, double t1) {
+        int touches =
+            static_cast<int>(std::count_if(ahead.begin(), ahead.end(), [&](const auto& c) {
+                return c.kind == CrossingKind::touch && c.t > t0 && c.t < t1;
+            }));
+        pieces.push_back({cat, t0, t1, (t1 - t0) * speed, touches});
+    };
+    std::vector<const Segment*> inside;
+    for (const Segment& s : line.inside)
+        if (s.t_out > 0.0) inside.push_back(&s);
+    if (inside.empty()) {
+        bool crosses = std::any_of(ahead.begin(), ahead.end(),
+                                   [](const Crossing& c) { return c.kind != CrossingKind::touch; });
+        PieceCategory cat = crosses         ? PieceCategory::surfaces_only
+                            : ahead.empty() ? PieceCategory::miss
+                                            : PieceCategory::touches_only;
+        piece(cat, 0.0, kInfinity);
+        return pieces;
+    }
+    if (inside.front()->t_in > 0.0) piece(PieceCategory::to_first_entry, 0.0, inside.front()->t_in);
+    for (size_t i = 0; i < inside.size(); ++i) {
+        const Segment& s = *inside[i];
+        double t0 = std::max(0.0, s.t_in);
+        PieceCategory cat = PieceCategory::inside;
+        if (s.t_out == kInfinity)
+            cat = PieceCategory::inside_to_infinity;
+        else if (s.t_in < 0.0)
+            cat = PieceCategory::inside_from_start;
+        piece(cat, t0, s.t_out);
+        if (cat == PieceCategory::inside && pieces.back().touches > 0)
+            pieces.back().category = PieceCategory::inside_with_touches;
+        if (i + 1 < inside.size()) piece(PieceCategory::between, s.t_out, inside[i + 1]->t_in);
+    }
+    if (!line.open_end) piece(PieceCategory::after_last_exit, inside.back()->t_out, kInfinity);
+    return pieces;
+}
+
 RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, InsideRule rule) {
     RayPath path;
     path.ray = ray;
@@ -21,11 +61,13 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
     inside_segments(all, rule, surface, line);
     path.starts_inside = line.origin_inside;
 
+    CrossingList ahead;
     for (const Crossing& c : all) {
         if (c.t < 0.0) {
             ++path.crossings_behind;
             continue;
         }
+        ahead.push_back(c);
         ExplainedCrossing e;
         e.t = c.t;
         e.kind = c.kind;
@@ -39,33 +81,20 @@ RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, Insid
             SurfacePoint sp = surface_point(scene, ray, hit);
             e.point = sp.point;
             e.normal = sp.normal;
+            e.probe = probe(scene.primitives[static_cast<size_t>(c.prim)].shape, c.part, c.element,
+                            ray.at(c.t));
         }
         path.crossings.push_back(e);
     }
 
-    // The pieces of the half-line t >= 0.
     const double speed = glm::length(ray.dir);
-    auto piece = [&](SegmentCategory cat, double t0, double t1) {
-        path.pieces.push_back({cat, t0, t1, (t1 - t0) * speed});
-    };
-    std::vector<Segment> inside;
-    for (const Segment& s : line.inside)
-        if (s.t_out > 0.0) inside.push_back({std::max(0.0, s.t_in), s.t_out, s.touches});
-    if (inside.empty()) {
-        piece(path.crossings.empty() ? SegmentCategory::miss : SegmentCategory::touches_only, 0.0,
-              kInfinity);
-        return path;
-    }
-    if (inside.front().t_in > 0.0) piece(SegmentCategory::to_first_entry, 0.0, inside.front().t_in);
-    for (size_t i = 0; i < inside.size(); ++i) {
-        const Segment& s = inside[i];
-        piece(s.touches > 0 ? SegmentCategory::inside_with_touches : SegmentCategory::inside,
-              s.t_in, s.t_out);
-        path.inside_length += (s.t_out - s.t_in) * speed;
-        double d0 = s.t_in * speed, d1 = s.t_out * speed;
+    path.pieces = ray_pieces(line, ahead, speed);
+    for (const RayPiece& p : path.pieces) {
+        if (!is_inside(p.category)) continue;
+        path.inside_length += p.length;
+        double d0 = p.t0 * speed, d1 = p.t1 * speed;
         path.central_factor += (d1 * d1 * d1 - d0 * d0 * d0) / 3.0;
     }
-    if (!line.open_end) piece(SegmentCategory::after_last_exit, inside.back().t_out, kInfinity);
     return path;
 }
 

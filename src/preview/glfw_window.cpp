@@ -22,12 +22,23 @@ void on_error(int /*code*/, const char* description) {
     g_last_error = description ? description : "unknown GLFW error";
 }
 
+/// How far (screen pixels, |dx| + |dy| added up) the cursor may move with the left button
+/// down and still make a click: a hand that clicks trembles.
+constexpr double kClickSlop = 3.0;
+
 struct Window {
     GLFWwindow* glfw = nullptr;
     GLuint texture = 0;
-    int image_width = 0, image_height = 0;  ///< 0: nothing shown yet
+    int image_width = 0, image_height = 0;    ///< 0: nothing shown yet
+    int opened_width = 1, opened_height = 1;  ///< the image size open() was given
     bool dirty = true;
     double cursor_x = 0.0, cursor_y = 0.0;
+    // The left button, while it may still be a click: where it went down, how far the cursor
+    // has moved since, and that motion, held back from orbiting until it is a drag.
+    bool left_down = false;
+    double press_x = 0.0, press_y = 0.0;
+    double travel = 0.0;
+    double held_dx = 0.0, held_dy = 0.0;
     PreviewInput pending;
 };
 
@@ -72,6 +83,15 @@ void on_cursor(GLFWwindow* glfw, double x, double y) {
     w.cursor_x = x;
     w.cursor_y = y;
     if (glfwGetMouseButton(glfw, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS) {
+        if (w.left_down && w.travel <= kClickSlop) {
+            w.travel += std::abs(dx) + std::abs(dy);
+            w.held_dx += dx;
+            w.held_dy += dy;
+            if (w.travel <= kClickSlop) return;
+            // A drag after all: it orbits from where the button went down.
+            dx = w.held_dx;
+            dy = w.held_dy;
+        }
         w.pending.orbit_dx += dx;
         w.pending.orbit_dy += dy;
     } else if (glfwGetMouseButton(glfw, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS ||
@@ -81,11 +101,34 @@ void on_cursor(GLFWwindow* glfw, double x, double y) {
     }
 }
 
-void on_button(GLFWwindow* glfw, int /*button*/, int action, int /*mods*/) {
+/// A click at window position (x, y) as fractions of the image drawn there (draw() centres it,
+/// keeping its aspect ratio).
+void add_click(Window& w, double x, double y) {
+    PreviewInput& in = w.pending;
+    if (in.click_count >= strahl::kPreviewMaxClicks) return;
+    int ww = 1, wh = 1;
+    glfwGetWindowSize(w.glfw, &ww, &wh);
+    double iw = w.image_width > 0 ? w.image_width : w.opened_width;
+    double ih = w.image_width > 0 ? w.image_height : w.opened_height;
+    double scale = std::min(std::max(ww, 1) / iw, std::max(wh, 1) / ih);
+    in.click_x[in.click_count] = (x - 0.5 * (ww - scale * iw)) / (scale * iw);
+    in.click_y[in.click_count] = (y - 0.5 * (wh - scale * ih)) / (scale * ih);
+    ++in.click_count;
+}
+
+void on_button(GLFWwindow* glfw, int button, int action, int /*mods*/) {
+    Window& w = window_of(glfw);
     // A drag starts where the button went down, not where the cursor was last reported.
+    if (action == GLFW_PRESS) glfwGetCursorPos(glfw, &w.cursor_x, &w.cursor_y);
+    if (button != GLFW_MOUSE_BUTTON_LEFT) return;
     if (action == GLFW_PRESS) {
-        Window& w = window_of(glfw);
-        glfwGetCursorPos(glfw, &w.cursor_x, &w.cursor_y);
+        w.left_down = true;
+        w.press_x = w.cursor_x;
+        w.press_y = w.cursor_y;
+        w.travel = w.held_dx = w.held_dy = 0.0;
+    } else if (action == GLFW_RELEASE && w.left_down) {
+        w.left_down = false;
+        if (w.travel <= kClickSlop) add_click(w, w.press_x, w.press_y);
     }
 }
 
@@ -152,6 +195,8 @@ void* open_window(const char* title, int image_width, int image_height, char* er
     }
     auto* w = new Window;
     w->glfw = glfw;
+    w->opened_width = std::max(1, image_width);
+    w->opened_height = std::max(1, image_height);
     glfwSetWindowUserPointer(glfw, w);
     glfwMakeContextCurrent(glfw);
     // Frames are drawn only when something changed, so waiting for vertical sync buys nothing.

@@ -12,8 +12,10 @@
 #include <optional>
 #include <vector>
 
+#include "accel/bvh.h"
 #include "core/diag.h"
 #include "core/memory_budget.h"
+#include "explain/explanation.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "preview/camera_controls.h"
@@ -37,6 +39,7 @@ constexpr auto kWatchInterval = std::chrono::milliseconds(500);
 constexpr auto kMessageTime = std::chrono::seconds(4);
 
 const char* kKeyHelp =
+    "  left click   explain the pixel's ray on stdout, as strahl ray SCENE --pixel X Y\n"
     "  left drag    orbit around look_at\n"
     "  right drag   pan (middle drag too)\n"
     "  wheel        zoom towards look_at\n"
@@ -75,6 +78,10 @@ struct Viewer {
     std::string message;
     Clock::time_point message_until;
     std::string title;
+
+    /// The BVH of `bvh_scene`, built at the first click on a scene.
+    std::shared_ptr<const Scene> bvh_scene;
+    std::unique_ptr<Bvh> bvh;
 
     fs::file_time_type mtime;
     Clock::time_point next_watch;
@@ -190,11 +197,36 @@ void on_key(Viewer& v, int key) {
             fmt::print("strahl view: keys and mouse\n{}", kKeyHelp);
             std::fflush(stdout);
             say(v,
-                "drag L orbit, R pan, wheel zoom; C camera, S save, R reload, V thickness, "
-                "Q quit");
+                "click: explain the pixel; drag L orbit, R pan, wheel zoom; C camera, S save, "
+                "R reload, V thickness, Q quit");
             break;
         default: break;
     }
+}
+
+/// A click on the image: the explanation of the clicked pixel's ray (its centre, as `strahl
+/// ray --pixel` gives it) through the view's camera, on stdout.
+void on_click(Viewer& v, double fx, double fy) {
+    const ImageSettings& image = v.scene->image;
+    if (!(fx >= 0.0 && fx < 1.0 && fy >= 0.0 && fy < 1.0)) {
+        say(v, "the click is beside the image");
+        return;
+    }
+    int x = std::min(image.width - 1, static_cast<int>(fx * image.width));
+    int y = std::min(image.height - 1, static_cast<int>(fy * image.height));
+    if (v.bvh_scene != v.scene) {
+        v.bvh = std::make_unique<Bvh>(build_bvh(v.scene->primitives));
+        v.bvh_scene = v.scene;
+    }
+    PixelRay pixel = pixel_ray(v.camera, image, x, y, -1);
+    Explanation e = explain_pixel(*v.scene, *v.bvh, v.camera, pixel, InsideRule::winding);
+    e.command = fmt::format("{} --pixel {} {}", v.options.scene, x, y);
+    if (!same_camera(v.camera, v.file_camera))
+        fmt::print("(through the view's camera, not the scene file's: {})\n",
+                   camera_statement(v.camera));
+    fmt::print("{}", explanation_text(*v.scene, e));
+    std::fflush(stdout);
+    say(v, fmt::format("pixel ({}, {}) explained on stdout", x, y));
 }
 
 /// Applies the drags and wheel steps; true if the camera moved.
@@ -319,6 +351,7 @@ int run_viewer(const ViewerOptions& options) {
             if (!quit) on_key(v, key);
         }
         if (quit) break;
+        for (int i = 0; i < in.click_count; ++i) on_click(v, in.click_x[i], in.click_y[i]);
         if (on_motion(v, in)) restart(v);
         for (std::optional<Frame> f; !v.done && (f = renderer.take_frame());)
             on_frame(v, std::move(*f));

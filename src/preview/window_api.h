@@ -7,11 +7,12 @@
 namespace strahl {
 
 /// Bumped whenever PreviewWindowApi or PreviewInput change, so a stale module is refused.
-inline constexpr int kPreviewApiVersion = 1;
+inline constexpr int kPreviewApiVersion = 2;
 
 /// Keys are reported as upper-case ASCII letters, and these.
 inline constexpr int kPreviewKeyEscape = 27;
 inline constexpr int kPreviewMaxKeys = 16;
+inline constexpr int kPreviewMaxClicks = 4;
 
 /// What the user did since the previous poll. Drags are in screen coordinates, y down.
 struct PreviewInput {
@@ -23,6 +24,11 @@ struct PreviewInput {
     double scroll = 0.0;                    ///< wheel steps, positive away from the user
     int key_count = 0;
     int keys[kPreviewMaxKeys] = {};  ///< presses in order; more in one poll are dropped
+    /// Left clicks (the button released where it went down, give or take a few screen
+    /// pixels, which then do not orbit): where on the image shown, as fractions of its width
+    /// and height from its top-left corner; outside [0, 1) the click missed the image.
+    int click_count = 0;
+    double click_x[kPreviewMaxClicks] = {}, click_y[kPreviewMaxClicks] = {};
 };
 
 /// The module's functions. All but wake() must be called from the thread that called open()
