@@ -311,6 +311,9 @@ TEST_CASE("ray: the pieces' categories, with the sheet's letters", "[ray]") {
                      "--from -5 1 0 --dir 1 0 0") == V{"a) camera to first entry",
                                                        "c) entry to exit with touches between",
                                                        "d) last exit to infinity"});
+    // A half-space is left only at infinity: no piece after it.
+    CHECK(categories(box, "plane { point 0 0 0 normal 0 1 0 }\n", "--from 0 1 0 --dir 1 -1 0") ==
+          V{"a) camera to first entry", "inside to infinity, never leaving"});
     // An open surface crossed is crossed, not touched: along its normal it is never inside,
     // against it the winding count stays up.
     const std::string sheet = "triangle { a -1 -1 0  b 1 -1 0  c 0 1 0 }\n";  // normal +z

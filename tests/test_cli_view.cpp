@@ -165,14 +165,17 @@ TEST_CASE("view: a click explains its pixel as strahl ray --pixel does, a drag d
     }
     // The window shows the 64x48 image enlarged; pixel (10, 30) is at the same fraction of the
     // window's size, whatever size the window got. The click goes first, while the camera is
-    // the scene's; then a drag, which orbits and must print nothing.
+    // the scene's; then a drag, which orbits and must print nothing. (The pixel looks at the
+    // floor plane: its line also leaves at infinity.)
     box.write(
         "click.sh",
         strahl("view live.scene") +
             " >out.txt 2>err.txt &\n"
             "pid=$!\n"
-            "for i in $(seq 200); do\n"
-            "    wid=$(xdotool search --name 'strahl view' 2>/dev/null | head -n 1)\n"
+            // Once the title shows a step (" spp"), the window is mapped and polled.
+            "for i in $(seq 300); do\n"
+            "    wid=$(xdotool search --onlyvisible --name 'strahl view.* spp' 2>/dev/null | "
+            "head -n 1)\n"
             "    [ -n \"$wid\" ] && break; sleep 0.1\n"
             "done\n"
             "eval $(xdotool getwindowgeometry --shell $wid)\n"

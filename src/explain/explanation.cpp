@@ -218,6 +218,12 @@ std::string explanation_text(const Scene& scene, const Explanation& e) {
                        : "");
     if (p.crossings.empty()) fmt::format_to(out, "  none\n");
     for (const ExplainedCrossing& c : p.crossings) {
+        // An unbounded solid that the whole line lies in is left at infinity, at no point.
+        if (!std::isfinite(c.t)) {
+            fmt::format_to(out, "  t = {:<14} {:<9} {:<36} {}\n", num(c.t), to_string(c.kind),
+                           "at infinity", object_name(scene, c.prim));
+            continue;
+        }
         fmt::format_to(out, "  t = {:<14} {:<9} {:<36} normal {:<30} {}\n", num(c.t),
                        to_string(c.kind), vec(c.point), vec(c.normal), object_name(scene, c.prim));
         if (c.probe) probe_text(out, *c.probe);

@@ -16,8 +16,7 @@ enum class PieceCategory {
     touches_only,         ///< e) a ray that only grazes surfaces, never crossing one
     miss,                 ///< f) a ray that meets nothing
     between,              ///< g) outside, from an exit to the next entry
-    /// The ray starts inside a solid: from its start to the first exit (the sheet's eye is
-    /// always outside, so it has no letter).
+    /// The ray starts inside a solid: from its start to the first exit (no letter).
     inside_from_start,
     /// Inside and never leaving: an unbounded solid, or a surface that does not close and
     /// was crossed against its normal (no letter).

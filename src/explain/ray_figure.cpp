@@ -212,6 +212,8 @@ double axis_panel(Out out, const Scene& scene, const RayPath& path, const Layout
                    kAxisLeft - 4.0, y - 4.0);
     text(out, kAxisLeft - 8.0 - text_width("start"), y + 4.0, "start");
     Rows below;
+    std::string labels;
+    Out label_out(labels);
     int labelled = 0, rows = 0;
     const double row_height = 4.0 * kLineHeight + 10.0;
     for (const ExplainedCrossing& c : path.crossings) {
@@ -244,9 +246,16 @@ double axis_panel(Out out, const Scene& scene, const RayPath& path, const Layout
                        "<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" "
                        "stroke=\"#999\" stroke-dasharray=\"2 2\"/>\n",
                        x, y + 12.0, label_top);
+        // On a white ground, drawn after every leader line, so no line runs through a label.
+        fmt::format_to(label_out,
+                       "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+                       "fill=\"#ffffff\"/>\n",
+                       left - 2.0, label_top + 2.0, w + 4.0,
+                       kLineHeight * static_cast<double>(lines.size()) + 3.0);
         for (size_t k = 0; k < lines.size(); ++k)
-            text(out, left, label_top + kLineHeight * static_cast<double>(k + 1), lines[k]);
+            text(label_out, left, label_top + kLineHeight * static_cast<double>(k + 1), lines[k]);
     }
+    fmt::format_to(out, "{}", labels);
     double bottom = y + 30.0 + row_height * rows;
     int finite = static_cast<int>(std::count_if(path.crossings.begin(), path.crossings.end(),
                                                 [](const auto& c) { return std::isfinite(c.t); }));
@@ -264,10 +273,11 @@ double axis_panel(Out out, const Scene& scene, const RayPath& path, const Layout
     return bottom - top;
 }
 
-/// The objects and the ray seen along world axis `k`: a cell is an object's where the line
-/// through the cell's centre along the axis crosses it.
+/// The objects and the ray seen along a world axis: a cell is an object's where the line
+/// through the cell's centre along the axis crosses it. Fills `crossed` with the objects the
+/// ray crosses, in order, and `filling` with those left out because they cover the view.
 double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& path, const Layout& l,
-                  double top, std::vector<int>& crossed) {
+                  double top, std::vector<int>& crossed, std::vector<int>& filling) {
     const Ray& ray = path.ray;
     int k = 0;
     Vec3 d = glm::abs(ray.dir);
@@ -315,10 +325,36 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
         size_t i = static_cast<size_t>(it - crossed.begin());
         return it == crossed.end() ? kOtherObjects : kObjectTints[i % std::size(kObjectTints)];
     };
+    // An unbounded object that every corner's line crosses (a plane seen from above) would
+    // cover the whole view: it is left out, and the legend says so.
+    auto crossed_along = [&](double cu, double cv, std::vector<int>& prims) {
+        Vec3 o{0.0};
+        o[u] = cu;
+        o[v] = cv;
+        Vec3 dir{0.0};
+        dir[k] = 1.0;
+        CrossingList line;
+        all_crossings(scene, &bvh, Ray{o, dir}, line);
+        prims.clear();
+        for (const Crossing& c : line)
+            if (c.kind != CrossingKind::touch) prims.push_back(c.prim);
+        std::sort(prims.begin(), prims.end());
+        prims.erase(std::unique(prims.begin(), prims.end()), prims.end());
+    };
+    std::vector<int> corner[4];
+    crossed_along(u0, v0, corner[0]);
+    crossed_along(u1, v0, corner[1]);
+    crossed_along(u0, v1, corner[2]);
+    crossed_along(u1, v1, corner[3]);
+    for (int prim : corner[0]) {
+        bool everywhere = !bounds(scene.primitives[static_cast<size_t>(prim)].shape).finite();
+        for (int c = 1; c < 4 && everywhere; ++c)
+            everywhere = std::binary_search(corner[c].begin(), corner[c].end(), prim);
+        if (everywhere) filling.push_back(prim);
+    }
     const double cell = std::max(u1 - u0, v1 - v0) / kViewCells;
     const int cols = static_cast<int>(std::ceil((u1 - u0) / cell));
     const int rows = static_cast<int>(std::ceil((v1 - v0) / cell));
-    CrossingList found;
     std::string runs;
     Out run_out(runs);
     for (int r = 0; r < rows; ++r) {
@@ -334,16 +370,13 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
         for (int col = 0; col <= cols; ++col) {
             std::vector<int> here;
             if (col < cols) {
-                Vec3 o{0.0};
-                o[u] = u0 + (col + 0.5) * cell;
-                o[v] = cv;
-                Vec3 dir{0.0};
-                dir[k] = 1.0;
-                all_crossings(scene, &bvh, Ray{o, dir}, found);
-                for (const Crossing& c : found)
-                    if (c.kind != CrossingKind::touch) here.push_back(c.prim);
-                std::sort(here.begin(), here.end());
-                here.erase(std::unique(here.begin(), here.end()), here.end());
+                crossed_along(u0 + (col + 0.5) * cell, cv, here);
+                here.erase(std::remove_if(here.begin(), here.end(),
+                                          [&](int prim) {
+                                              return std::find(filling.begin(), filling.end(),
+                                                               prim) != filling.end();
+                                          }),
+                           here.end());
             }
             for (auto it = open.begin(); it != open.end();) {
                 if (!std::binary_search(here.begin(), here.end(), it->first)) {
@@ -371,6 +404,7 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
                    "<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"8\" height=\"8\" fill=\"#000\"/>\n",
                    px(a[u]) - 4.0, py(a[v]) - 4.0);
     int n = 0;
+    std::vector<Vec2> placed;
     for (const ExplainedCrossing& c : path.crossings) {
         if (!std::isfinite(c.t)) continue;
         Vec3 p = ray.at(c.t);
@@ -380,9 +414,15 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
         fmt::format_to(
             out, "<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\" stroke=\"#000\"/>\n",
             px(p[u]), py(p[v]), fill);
-        if (n < kMaxLabelled)
-            text(out, px(p[u]) + 6.0, py(p[v]) + (n % 2 == 0 ? -6.0 : 14.0), "t = " + num(c.t),
-                 " font-size=\"10\"");
+        // A label too near one already placed is left out: the axis above has them all.
+        double lx = px(p[u]) + 6.0, ly = py(p[v]) + (n % 2 == 0 ? -6.0 : 14.0);
+        bool crowded = std::any_of(placed.begin(), placed.end(), [&](const Vec2& q) {
+            return std::abs(q.x - lx) < 50.0 && std::abs(q.y - ly) < 11.0;
+        });
+        if (n < kMaxLabelled && !crowded) {
+            text(out, lx, ly, "t = " + num(c.t), " font-size=\"10\"");
+            placed.push_back({lx, ly});
+        }
         ++n;
     }
     fmt::format_to(out, "</g>\n");
@@ -394,7 +434,7 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
 }
 
 double legend(Out out, const Scene& scene, const RayPath& path, const std::vector<int>& crossed,
-              double x, double top) {
+              const std::vector<int>& filling, double x, double top) {
     double y = top;
     text(out, x, y, "Pieces (the sheet's categories)", " class=\"heading\"");
     auto present = [&](PieceCategory c) {
@@ -456,6 +496,10 @@ double legend(Out out, const Scene& scene, const RayPath& path, const std::vecto
                    x, y - 9.0, kOtherObjects);
     text(out, x + 20.0, y,
          crossed.size() > shown ? "further objects (the text names them)" : "other objects");
+    for (int prim : filling) {
+        y += 17.0;
+        text(out, x, y, object_name(scene, prim) + " fills the view: not drawn");
+    }
     return y - top;
 }
 
@@ -472,9 +516,9 @@ std::string ray_figure_svg(const Scene& scene, const Bvh& bvh, const RayPath& pa
              (path.starts_inside ? "; the ray starts inside a solid" : ""));
     double y = 80.0;
     y += axis_panel(out, scene, path, l, y) + 30.0;
-    std::vector<int> crossed;
-    double view = view_panel(out, scene, bvh, path, l, y, crossed);
-    double side = legend(out, scene, path, crossed, 690.0, y);
+    std::vector<int> crossed, filling;
+    double view = view_panel(out, scene, bvh, path, l, y, crossed, filling);
+    double side = legend(out, scene, path, crossed, filling, 690.0, y);
     double height = y + std::max(view, side) + 30.0;
     std::string svg;
     Out doc(svg);

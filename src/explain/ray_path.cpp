@@ -45,7 +45,9 @@ std::vector<RayPiece> ray_pieces(const LineSegments& line, const CrossingList& a
             pieces.back().category = PieceCategory::inside_with_touches;
         if (i + 1 < inside.size()) piece(PieceCategory::between, s.t_out, inside[i + 1]->t_in);
     }
-    if (!line.open_end) piece(PieceCategory::after_last_exit, inside.back()->t_out, kInfinity);
+    // A line that leaves only at infinity (along inside a half-space) has no piece after it.
+    if (!line.open_end && inside.back()->t_out < kInfinity)
+        piece(PieceCategory::after_last_exit, inside.back()->t_out, kInfinity);
     return pieces;
 }
 
