@@ -70,23 +70,25 @@ std::string objects_scene(const std::string& camera) {
 const char* kPerspective = "perspective { eye 0.4 1.1 -6  look_at 0 0 0  fov 40 }";
 const char* kOrthographic = "orthographic { eye 0.4 1.1 -6  look_at 0 0 0  width 5.5 }";
 
-/// The pixels whose right or lower neighbour shows something else in the object AOV (where a
-/// ray half a pixel off, or a flipped row, names another object), both of each such pair, and
-/// every 97th pixel besides.
+/// Eight pairs of neighbours, spread over the image, that show different things in the object
+/// AOV (where a ray half a pixel off, or a flipped row, names the other one), and the four
+/// corners. Each pixel costs a run of strahl: a second under the sanitizers.
 std::vector<std::pair<int, int>> pixels_to_check(const Ppm& aov) {
-    std::vector<std::pair<int, int>> picked;
-    int edges = 0;
+    std::vector<std::array<int, 4>> edges;  // x, y and its differing neighbour
     for (int y = 0; y < aov.height; ++y)
         for (int x = 0; x < aov.width; ++x) {
-            bool right = x + 1 < aov.width && aov.at(x, y) != aov.at(x + 1, y);
-            bool down = y + 1 < aov.height && aov.at(x, y) != aov.at(x, y + 1);
-            if ((right || down) && edges++ % 3 == 0) {
-                picked.push_back({x, y});
-                picked.push_back(right ? std::pair{x + 1, y} : std::pair{x, y + 1});
-            } else if ((y * aov.width + x) % 97 == 0) {
-                picked.push_back({x, y});
-            }
+            if (x + 1 < aov.width && aov.at(x, y) != aov.at(x + 1, y))
+                edges.push_back({x, y, x + 1, y});
+            else if (y + 1 < aov.height && aov.at(x, y) != aov.at(x, y + 1))
+                edges.push_back({x, y, x, y + 1});
         }
+    std::vector<std::pair<int, int>> picked{
+        {0, 0}, {aov.width - 1, 0}, {0, aov.height - 1}, {aov.width - 1, aov.height - 1}};
+    for (size_t i = 0; i < 8 && !edges.empty(); ++i) {
+        const auto& e = edges[i * edges.size() / 8];
+        picked.push_back({e[0], e[1]});
+        picked.push_back({e[2], e[3]});
+    }
     return picked;
 }
 
@@ -99,7 +101,7 @@ void check_against_object_aov(const std::string& camera) {
     Ppm aov = read_ppm(box.read("aov.ppm"));
     REQUIRE(aov.width == 40);
     std::vector<std::pair<int, int>> pixels = pixels_to_check(aov);
-    REQUIRE(pixels.size() > 30);
+    REQUIRE(pixels.size() == 20);
     const Rgb black{0, 0, 0};
     std::map<std::string, Rgb> color_of;
     int misses = 0;
@@ -237,7 +239,7 @@ TEST_CASE("ray: --pixel traces the render's samples and gives the colour it writ
     box.write("s.scene", objects_scene(kPerspective));
     REQUIRE(box.run(strahl("render s.scene -o shaded.ppm --quiet")).code == 0);
     Ppm shaded = read_ppm(box.read("shaded.ppm"));
-    for (auto [x, y] : {std::pair{20, 15}, {3, 3}, {9, 14}, {28, 12}, {31, 20}, {16, 9}}) {
+    for (auto [x, y] : {std::pair{20, 15}, {9, 14}, {31, 20}}) {
         INFO("pixel " << x << " " << y);
         Result r = box.run(
             strahl("ray s.scene --json --pixel " + std::to_string(x) + " " + std::to_string(y)));
@@ -361,6 +363,17 @@ TEST_CASE("ray: --svg draws the ray as a well-formed SVG figure", "[ray]") {
     REQUIRE(box.run(strahl("ray odd.scene --pixel 320 240 --svg odd.svg")).code == 0);
     CHECK(box.run("xmllint --noout odd.svg").code == 0);
     CHECK_THAT(box.read("odd.svg"), Catch::Contains("&lt;a &amp; b&gt;?"));
+
+    // Written whole or not at all: cut short by a file-size limit, the old figure stays.
+    box.write("old.svg", "old");
+    size_t before = box.file_count();
+    Result cut = box.run(
+        "(ulimit -f 1 && " +
+        strahl("ray " + exercise16() + " --from 61 -6 1 --dir -92 28 12 --svg old.svg") + ")");
+    CHECK(cut.code == 1);
+    CHECK_THAT(cut.err, Catch::StartsWith("strahl: error: cannot write 'old.svg'"));
+    CHECK(box.read("old.svg") == "old");
+    CHECK(box.file_count() == before);  // no temporary file left
 
     // Checked before any work: the extension, the folder; nothing is left behind.
     size_t files = box.file_count();

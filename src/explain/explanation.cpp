@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "core/srgb.h"
+#include "explain/number_text.h"
 #include "geometry/shape.h"
 #include "render/intersect.h"
 #include "render/sampling.h"
@@ -17,11 +18,7 @@ namespace strahl {
 namespace {
 
 std::string num(double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    // Round-off below 1e-12 of the value's scale shows as the exact number a student expects.
-    double r = std::round(v * 1e9) / 1e9;
-    if (std::abs(r - v) <= 1e-12 * std::max(1.0, std::abs(v))) v = r;
-    return fmt::format("{:.10g}", v == 0.0 ? 0.0 : v);
+    return number_text(v);
 }
 
 /// A value meant to be about 0, shown as it is: its size is the point.
@@ -30,7 +27,7 @@ std::string small(double v) {
 }
 
 std::string vec(const Vec3& v) {
-    return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z));
+    return vector_text(v);
 }
 
 std::string vec2(const Vec2& v) {

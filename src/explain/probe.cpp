@@ -8,6 +8,7 @@
 
 #include <cmath>
 
+#include "explain/number_text.h"
 #include "geometry/shape.h"
 
 namespace strahl {
@@ -22,11 +23,11 @@ template <class... Fs>
 Overloaded(Fs...) -> Overloaded<Fs...>;
 
 std::string num(double v) {
-    return fmt::format("{:.10g}", v == 0.0 ? 0.0 : v);
+    return number_text(v);
 }
 
 std::string vec(const Vec3& v) {
-    return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z));
+    return vector_text(v);
 }
 
 /// Coordinates with the origin at `origin` and z along the unit `axis`. x is the world's x (or,

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "explain/explanation.h"
+#include "explain/number_text.h"
 #include "render/intersect.h"
 
 namespace strahl {
@@ -71,17 +72,13 @@ std::string xml(const std::string& s) {
     return r;
 }
 
-/// A number for a label: six digits, round-off at 1e-12 of its size cleaned away as the text
-/// explanation does.
+/// Numbers on the figure have six digits.
 std::string num(double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    double r = std::round(v * 1e9) / 1e9;
-    if (std::abs(r - v) <= 1e-12 * std::max(1.0, std::abs(v))) v = r;
-    return fmt::format("{:.6g}", v == 0.0 ? 0.0 : v);
+    return number_text(v, 6);
 }
 
 std::string vec(const Vec3& v) {
-    return fmt::format("({}, {}, {})", num(v.x), num(v.y), num(v.z));
+    return vector_text(v, 6);
 }
 
 const char* color_of(PieceCategory c) {
