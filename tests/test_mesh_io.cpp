@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "core/diag.h"
 #include "golden_diagnostics.h"
 #include "mesh/generate.h"
+#include "mesh/mesh_analysis.h"
 #include "mesh/read_mesh.h"
 #include "mesh/stl_reader.h"
 #include "mesh/write_mesh.h"
@@ -575,4 +577,67 @@ TEST_CASE("mesh io: damaged files fail with an InputError and nothing else",
                 attempt(bytes.substr(0, i) + r + bytes.substr(i + 1), name);
     }
     CHECK(failures > 0);
+}
+
+TEST_CASE("mesh io: concave faces are cut along their own diagonals in OBJ, OFF and PLY",
+          "[mesh]") {
+    // An L-shaped prism of volume 3. Its outline is concave, and from its first corner, at the
+    // top of the L's upright, the fan covers the notch (1, 1)-(2, 2) and misses part of the L.
+    const double outline[6][2] = {{1, 2}, {0, 2}, {0, 0}, {2, 0}, {2, 1}, {1, 1}};
+    std::ostringstream vertices;
+    for (double z : {0.0, 1.0})
+        for (const auto& p : outline) vertices << p[0] << ' ' << p[1] << ' ' << z << '\n';
+    // Corners 0-5 at z = 0, 6-11 at z = 1. The bottom runs clockwise seen from above (facing
+    // down), the top counter-clockwise, and each side quad outwards.
+    std::vector<std::vector<int>> faces = {{5, 4, 3, 2, 1, 0}, {6, 7, 8, 9, 10, 11}};
+    for (int i = 0; i < 6; ++i) faces.push_back({i, (i + 1) % 6, (i + 1) % 6 + 6, i + 6});
+    std::ostringstream obj, off, ply;
+    obj << "# L prism\n";
+    {
+        std::istringstream in(vertices.str());
+        std::string line;
+        while (std::getline(in, line)) obj << "v " << line << '\n';
+    }
+    off << "OFF\n12 " << faces.size() << " 0\n" << vertices.str();
+    ply << "ply\nformat ascii 1.0\nelement vertex 12\nproperty float x\nproperty float y\n"
+           "property float z\nelement face "
+        << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n"
+        << vertices.str();
+    for (const auto& f : faces) {
+        obj << 'f';
+        off << f.size();
+        ply << f.size();
+        for (int v : f) {
+            obj << ' ' << v + 1;
+            off << ' ' << v;
+            ply << ' ' << v;
+        }
+        obj << '\n';
+        off << '\n';
+        ply << '\n';
+    }
+    for (const auto& [name, text] : {std::pair{"l.obj", obj.str()}, std::pair{"l.off", off.str()},
+                                     std::pair{"l.ply", ply.str()}}) {
+        CAPTURE(name);
+        Mesh m = read_mesh_from_bytes(text, name);
+        CHECK(m.triangles.size() == 2 * 4 + 6 * 2);
+        CHECK(divergence_volume(m) == Approx(3.0).epsilon(1e-12));
+        MeshTopology top = analyse_topology(m);
+        CHECK(top.watertight());
+        // The top face's triangles cover the L exactly once: their areas sum to 3 and none
+        // reaches into the notch (centroids inside the L).
+        double area = 0.0;
+        for (const auto& t : m.triangles) {
+            const Vec3& a = m.positions[static_cast<std::size_t>(t[0])];
+            const Vec3& b = m.positions[static_cast<std::size_t>(t[1])];
+            const Vec3& c = m.positions[static_cast<std::size_t>(t[2])];
+            if (a.z != 1.0 || b.z != 1.0 || c.z != 1.0) continue;
+            Vec3 n = glm::cross(b - a, c - a);
+            CHECK(n.z > 0.0);
+            area += 0.5 * n.z;
+            Vec3 mid = (a + b + c) / 3.0;
+            CHECK_FALSE((mid.x > 1.0 && mid.y > 1.0));
+        }
+        CHECK(area == Approx(3.0).epsilon(1e-12));
+    }
 }
