@@ -176,7 +176,56 @@ TEST_CASE("a mistyped command or flag value says what is wrong, exit 2", "[cli]"
     }
     Result nan = box.run(strahl("volume small.scene --margin nan"));
     CHECK(nan.code == 2);
-    CHECK_THAT(nan.err, Catch::StartsWith("strahl: error: --margin: nan is not from 1 to 100"));
+    CHECK_THAT(nan.err, Catch::StartsWith("strahl: error: --margin: 'nan' is not a number\n"));
+    Result huge = box.run(strahl("volume small.scene --margin 1e999"));
+    CHECK(huge.code == 2);
+    CHECK_THAT(huge.err, Catch::StartsWith("strahl: error: --margin: 1e999 is not from 1 to 100"));
+}
+
+TEST_CASE("numbers on the command line are plain decimal, as in scene files", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    // CLI11 alone read a leading zero as octal: this was a 16x16 region of a 32x24 image, 8 spp.
+    Result r = box.run(strahl(
+        "render small.scene -o r.png --width 040 --height 030 --spp 010 --region 0000 0010 0020 "
+        "0030"));
+    CHECK(r.code == 0);
+    CHECK_THAT(r.out, Catch::StartsWith("20x20 (region of 40x30), 10 spp,"));
+    CHECK(box.run(strahl("render small.scene -o r.png --width 08 --height +09 -q")).code == 0);
+    Result v =
+        box.run(strahl("volume small.scene --rays 020 --views 03 --replicas 010 --margin 01.5e0 "
+                       "--map m.png --map-size 020"));
+    CHECK(v.code == 0);
+    CHECK_THAT(v.out, Catch::Contains("20 rays per side, 3 views x 10 lattices"));
+    CHECK_THAT(v.out, Catch::Contains("wrote m.png (20x"));
+    // Another base (which CLI11 took: 0x10 was 16), inf, nan or a C99 hex float is refused,
+    // for every command.
+    const std::pair<const char*, const char*> refused[] = {
+        {"render small.scene --width 0x10",
+         "--width: '0x10' is not a whole number (numbers are "
+         "plain decimal, as in scene files)"},
+        {"render small.scene --region 0 0 0X10 10", "--region: '0X10' is not a whole number"},
+        {"render small.scene --threads 0b11", "--threads: '0b11' is not a whole number"},
+        {"render small.scene --spp 1e1", "--spp: '1e1' is not a whole number"},
+        {"volume small.scene --rays 0x40", "--rays: '0x40' is not a whole number"},
+        {"volume small.scene --margin 0x1p1",
+         "--margin: '0x1p1' is not a number (numbers are "
+         "plain decimal, as in scene files)"},
+        {"volume small.scene --dir 0x1 1 1", "--dir: '0x1' is not a number"},
+        {"volume small.scene --dir inf 1 1", "--dir: 'inf' is not a number"},
+        {"volume small.scene --exact 0x10", "--exact: '0x10' is not a number"},
+        {"ray small.scene --from 0 0 -0x5 --dir 0 0 1", "--from: '-0x5' is not a number"},
+        {"ray small.scene --from 0 0 -5 --to 0 0 nan", "--to: 'nan' is not a number"},
+        {"view small.scene --frames 0x2", "--frames: '0x2' is not a whole number"},
+        {"view small.scene --width 0x10", "--width: '0x10' is not a whole number"},
+    };
+    for (const auto& [command, message] : refused) {
+        CAPTURE(command);
+        Result bad = box.run("env -u DISPLAY -u WAYLAND_DISPLAY " + strahl(command));
+        CHECK(bad.code == 2);
+        CHECK_THAT(bad.err, Catch::StartsWith(std::string("strahl: error: ") + message));
+    }
+    CHECK(box.file_count() == 3);  // the scene, r.png and m.png
 }
 
 TEST_CASE("a region outside the image is exit 2", "[cli]") {

@@ -127,6 +127,17 @@ TEST_CASE("view: --frames stops after that many refinement steps", "[view]") {
     CHECK_THAT(one.out, Catch::Contains("wrote b.png (64x48, 1 spp)"));
 }
 
+TEST_CASE("view: its numbers are plain decimal", "[view]") {
+    Sandbox box;
+    box.write("small.scene", kScene);
+    // CLI11 alone read a leading zero as octal: this was an 8x10 image.
+    Result v = box.run(on_virtual_display(
+        box, strahl("view small.scene --width 010 --height 012 --frames 02 --screenshot a.png")));
+    INFO(v.err);
+    REQUIRE(v.code == 0);
+    CHECK_THAT(v.out, Catch::Contains("wrote a.png (10x12, 1 spp)"));
+}
+
 TEST_CASE("view: an edit with an error is reported and the viewer keeps running", "[view]") {
     Sandbox box;
     box.write("live.scene", kScene);

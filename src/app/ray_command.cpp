@@ -9,6 +9,7 @@
 
 #include "accel/bvh.h"
 #include "app/commands.h"
+#include "app/flag_checks.h"
 #include "core/diag.h"
 #include "explain/ray_path.h"
 #include "render/whitted.h"
@@ -253,15 +254,18 @@ std::function<int()> add_ray_command(CLI::App& app) {
     cmd->add_option("--from", a->from, "The ray's origin")
         ->expected(3)
         ->type_name("X Y Z")
+        ->transform(decimal<double>())
         ->required();
     cmd->add_option("--dir", a->dir, "Its direction (t is measured in units of it)")
         ->expected(3)
-        ->type_name("X Y Z");
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--to", a->to,
                     "A second point: the direction is --to minus --from, so the "
                     "point is at t = 1")
         ->expected(3)
-        ->type_name("X Y Z");
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--count", a->count, "What is inside: winding (default) or parity")
         ->check(CLI::IsMember({"winding", "parity"}));
     cmd->add_flag("--json", a->json, "Print the explanation as JSON");

@@ -155,22 +155,23 @@ std::function<int()> add_render_command(CLI::App& app) {
                     "Output image; the extension picks the format (" + supported_output_formats() +
                         "). Default: the scene's name with .png, in the current folder");
     cmd->add_option("--width", args->width, "Image width in pixels (overrides the scene)")
-        ->check(in_range(1, limits::kMaxImageSide));
+        ->transform(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--height", args->height, "Image height in pixels (overrides the scene)")
-        ->check(in_range(1, limits::kMaxImageSide));
+        ->transform(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--spp", args->spp,
                     "Samples per pixel: a square (1, 4, 9, 16, ...) is a stratified k x k grid; "
                     "any other count a golden-ratio (Fibonacci) lattice")
-        ->check(in_range(1, limits::kMaxSamples));
+        ->transform(in_range(1, limits::kMaxSamples));
     cmd->add_option("--max-depth", args->max_depth,
                     "Maximum ray depth, the camera ray counting as 1 (default 5)")
-        ->check(in_range(1, limits::kMaxDepth));
+        ->transform(in_range(1, limits::kMaxDepth));
     cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")
-        ->check(in_range(1, limits::kMaxThreads));
+        ->transform(in_range(1, limits::kMaxThreads));
     cmd->add_option("--region", args->region,
                     "Render only pixels X0 <= x < X1, Y0 <= y < Y1 (same pixels as the full image)")
         ->expected(4)
-        ->type_name("X0 Y0 X1 Y1");
+        ->type_name("X0 Y0 X1 Y1")
+        ->transform(decimal<int>());
     cmd->add_option("--aov", args->aov,
                     "Write a debug image instead of the shaded one: normal, depth, hits (surfaces "
                     "crossed) or object (a colour per primitive); one ray per pixel")

@@ -17,18 +17,18 @@ std::function<int()> add_view_command(CLI::App& app) {
         "view", "Show a scene's render live in a window, with mouse camera controls");
     cmd->add_option("scene", o->scene, kSceneFileHelp)->required();
     cmd->add_option("--width", o->width, "Image width in pixels (overrides the scene)")
-        ->check(in_range(1, limits::kMaxImageSide));
+        ->transform(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--height", o->height, "Image height in pixels (overrides the scene)")
-        ->check(in_range(1, limits::kMaxImageSide));
+        ->transform(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--spp", o->samples,
                     "Samples per pixel of the last refinement step (overrides the scene)")
-        ->check(in_range(1, limits::kMaxSamples));
+        ->transform(in_range(1, limits::kMaxSamples));
     cmd->add_option("--max-depth", o->max_depth,
                     "Maximum ray depth, the camera ray counting as 1 (default 5)")
-        ->check(in_range(1, limits::kMaxDepth));
+        ->transform(in_range(1, limits::kMaxDepth));
     cmd->add_option("--threads", o->threads,
                     "Render threads (default: all cores but one, which runs the window)")
-        ->check(in_range(1, limits::kMaxThreads));
+        ->transform(in_range(1, limits::kMaxThreads));
     cmd->add_option("--save-as", o->save_as,
                     "Where key S writes the image shown; the extension picks the format (" +
                         supported_output_formats() +
@@ -36,7 +36,7 @@ std::function<int()> add_view_command(CLI::App& app) {
     cmd->add_option("--frames", o->frames,
                     "Quit after N refinement steps (1/8 size, full size at 1 spp, the scene's "
                     "spp), or when the last is done")
-        ->check(in_range(1, 1000000));
+        ->transform(in_range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot,
                     "Write the last image shown to this file and quit once the render is done "
                     "(or after --frames steps)");

@@ -353,16 +353,17 @@ std::function<int()> add_volume_command(CLI::App& app) {
                     "parallel to the rows; for comparison)")
         ->check(CLI::IsMember({"rotated", "aligned"}));
     cmd->add_option("--rays", q.rays, "Rays along the longer side of the window (default 1024)")
-        ->check(in_range(2, limits::kMaxVolumeRays));
+        ->transform(in_range(2, limits::kMaxVolumeRays));
     cmd->add_flag("--adaptive", q.adaptive,
                   "Cast more rays where neighbouring rays crossed different surfaces");
     a->split_flag =
         cmd->add_option("--split", q.split,
                         "Adaptive: each refined cell gets split x split rays (default 4)")
-            ->check(in_range(2, 16));
+            ->transform(in_range(2, 16));
     cmd->add_option("--dir", a->dir, "View direction of a fitted view (default: oblique)")
         ->expected(3)
-        ->type_name("X Y Z");
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--camera", a->camera,
                     "fitted: a view fitted around the solids (default); scene: the scene's "
                     "camera (its projection, position and field of view)")
@@ -370,20 +371,20 @@ std::function<int()> add_volume_command(CLI::App& app) {
     cmd->add_option("--views", q.views,
                     "Estimate from K fixed directions and report each, their mean and standard "
                     "error (default 1)")
-        ->check(in_range(1, limits::kMaxVolumeViews));
+        ->transform(in_range(1, limits::kMaxVolumeViews));
     cmd->add_option("--replicas", q.replicas,
                     "Shifted lattices per view, for mean and standard error (default 4)")
-        ->check(in_range(1, limits::kMaxVolumeReplicas));
+        ->transform(in_range(1, limits::kMaxVolumeReplicas));
     a->margin_flag =
         cmd->add_option(
                "--margin", q.margin,
                "Fitted views: the window's size over that of the solids' projected bounding box "
                "(default 1.05)")
-            ->check(in_range(1.0, 100.0));
+            ->transform(in_range(1.0, 100.0));
     a->distance_flag = cmd->add_option("--distance", q.distance,
                                        "Fitted central views: camera distance in half-diagonals of "
                                        "the solids' box (default 3)")
-                           ->check(in_range(1.01, 1000.0));
+                           ->transform(in_range(1.01, 1000.0));
     cmd->add_option("--convergence", a->convergence,
                     "Also estimate at N = 16, 32, ... up to --rays and print the table, as text "
                     "or csv")
@@ -392,16 +393,17 @@ std::function<int()> add_volume_command(CLI::App& app) {
         ->check(CLI::IsMember({"text", "csv"}));
     cmd->add_option("--exact", a->exact,
                     "The true volume, for the convergence table's errors (default: the closed "
-                    "forms, where they are exact)");
+                    "forms, where they are exact)")
+        ->transform(decimal<double>());
     cmd->add_option("--map", a->map,
                     "Write the thickness map (inside length per ray, colour-mapped, with a scale "
                     "bar) of the first view to this image; the extension picks the format");
     q.map_size = 512;
     cmd->add_option("--map-size", q.map_size,
                     "Pixels along the thickness map's longer side (default 512)")
-        ->check(in_range(16, limits::kMaxImageSide));
+        ->transform(in_range(16, limits::kMaxImageSide));
     cmd->add_option("--threads", q.threads, "Worker threads (default: all cores)")
-        ->check(in_range(1, limits::kMaxThreads));
+        ->transform(in_range(1, limits::kMaxThreads));
     cmd->add_flag("--json", a->json, "Print the report as JSON on stdout");
     cmd->add_flag(
         "-q,--quiet", a->quiet,

@@ -5,6 +5,8 @@
 #include <charconv>
 #include <system_error>
 
+#include "core/decimal_number.h"
+
 namespace strahl {
 
 namespace {
@@ -33,30 +35,6 @@ bool is_number_char(char c) {
 }
 bool is_number_start(char c) {
     return is_digit(c) || c == '.' || c == '+' || c == '-';
-}
-
-/// sign? digits? ('.' digits?)? (('e'|'E') sign? digits)?, with at least one mantissa digit.
-/// std::from_chars alone would also accept "inf", "nan" and a trailing "e" it does not consume.
-bool is_well_formed_number(std::string_view s) {
-    size_t i = 0;
-    auto digits = [&] {
-        size_t start = i;
-        while (i < s.size() && is_digit(s[i])) ++i;
-        return i - start;
-    };
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    size_t mantissa = digits();
-    if (i < s.size() && s[i] == '.') {
-        ++i;
-        mantissa += digits();
-    }
-    if (mantissa == 0) return false;
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        if (digits() == 0) return false;
-    }
-    return i == s.size();
 }
 
 }  // namespace
@@ -126,7 +104,7 @@ private:
         while (pos_ < text_.size() && is_number_char(text_[pos_])) ++pos_;
         std::string_view spelling = text_.substr(start, pos_ - start);
         SourceLoc loc = loc_at(start);
-        if (!is_well_formed_number(spelling)) {
+        if (!is_decimal_number(spelling)) {
             throw InputError(loc, "malformed number '" + std::string(spelling) + "'");
         }
         // from_chars takes no leading '+'.
