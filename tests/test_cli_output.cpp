@@ -72,3 +72,46 @@ TEST_CASE("output: a write that breaks off keeps the old image and leaves no tem
     CHECK(box.read("old.png").substr(1, 3) == "PNG");
     CHECK(box.file_count() == 6);
 }
+
+TEST_CASE("output: a report that cannot reach stdout is exit 1 with the reason", "[output]") {
+    Sandbox box;
+    box.write("s.scene", kScene);
+    // 60 spheres on the ray's line: its explanation is far beyond the 4 KB stdout buffer, so
+    // the write fails inside the report, not only in the last flush.
+    std::string row = kScene;
+    for (int i = 0; i < 60; ++i)
+        row += "sphere { center 0 0 " + std::to_string(2 * i + 3) + " radius 0.5 }\n";
+    box.write("row.scene", row);
+    const char* commands[] = {
+        "render s.scene -o a.png",  // the summary line
+        "render s.scene -o a.png --stats",
+        "volume s.scene --rays 64",
+        "volume s.scene --rays 64 --json",
+        "volume s.scene --rays 64 --convergence csv",
+        "ray s.scene --from 0 0 -5 --dir 0 0 1",
+        "ray s.scene --from 0 0 -5 --dir 0 0 1 --json",
+        "ray row.scene --from 0 0 -5 --dir 0 0 1",
+        "ray row.scene --from 0 0 -5 --dir 0 0 1 --json",
+        "render --help",
+        "--version",
+    };
+    for (const char* command : commands) {
+        CAPTURE(command);
+        Result fine = box.run(strahl(command));
+        REQUIRE(fine.code == 0);
+        REQUIRE_FALSE(fine.out.empty());
+        if (std::string(command).find("row.scene") != std::string::npos)
+            CHECK(fine.out.size() > 8192);
+        Result full = box.run("( " + strahl(command) + " >/dev/full)");
+        CHECK(full.code == 1);
+        CHECK(full.err ==
+              "strahl: error: cannot write to standard output: No space left on "
+              "device\n");
+        Result closed = box.run("( " + strahl(command) + " >&-)");
+        CHECK(closed.code == 1);
+        CHECK_THAT(closed.err, Catch::StartsWith("strahl: error: cannot write to standard output"));
+    }
+    // -q prints nothing, so there is nothing to fail.
+    CHECK(box.run("( " + strahl("render s.scene -o a.png -q") + " >/dev/full)").code == 0);
+    CHECK(box.run("( " + strahl("volume s.scene --rays 64 -q") + " >/dev/full)").code == 0);
+}

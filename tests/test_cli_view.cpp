@@ -138,6 +138,16 @@ TEST_CASE("view: its numbers are plain decimal", "[view]") {
     CHECK_THAT(v.out, Catch::Contains("wrote a.png (10x12, 1 spp)"));
 }
 
+TEST_CASE("view: a line that cannot reach stdout is exit 1", "[view]") {
+    Sandbox box;
+    box.write("small.scene", kScene);
+    Result v = box.run(on_virtual_display(
+        box,
+        "sh -c \"" + strahl("view small.scene --frames 1 --screenshot a.png") + " >/dev/full\""));
+    CHECK(v.code == 1);
+    CHECK_THAT(v.err, Catch::Contains("strahl: error: cannot write to standard output"));
+}
+
 TEST_CASE("view: an edit with an error is reported and the viewer keeps running", "[view]") {
     Sandbox box;
     box.write("live.scene", kScene);

@@ -4,13 +4,17 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <new>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 #include "app/commands.h"
@@ -47,7 +51,7 @@ std::string unknown_command(const std::string& word, const std::vector<std::stri
     return message;
 }
 
-int run(int argc, char** argv) {
+int run_command(int argc, char** argv) {
     using namespace strahl;
     CLI::App app{"strahl: an educational Whitted raytracer, and volumes by ray casting", "strahl"};
     app.set_version_flag("--version", std::string("strahl ") + STRAHL_VERSION);
@@ -78,7 +82,11 @@ int run(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        int code = app.exit(e);
+        // Help and version go to stdout as the reports do, so that run() checks them too.
+        std::ostringstream out, err;
+        int code = app.exit(e, out, err);
+        fmt::print(stdout, "{}", out.str());
+        fmt::print(stderr, "{}", err.str());
         return code == 0 ? 0 : 2;
     }
 
@@ -96,6 +104,32 @@ int run(int argc, char** argv) {
         return 1;
     }
     return 0;
+}
+
+/// The command, and then the check that what it printed reached stdout: a report that cannot
+/// be written (a full disk, `--json > /dev/full`) is a failure, not exit 0 with an empty file.
+/// A write that fails part-way through a report throws (fmt); the last of it fails in the flush.
+int run(int argc, char** argv) {
+    int code = 0;
+    int write_error = 0;
+    try {
+        code = run_command(argc, argv);
+    } catch (const std::system_error& e) {
+        if (!std::ferror(stdout)) {
+            fmt::print(stderr, "strahl: error: {}\n", e.what());
+            return 1;
+        }
+        write_error = e.code().value();
+    }
+    errno = 0;
+    if (std::fflush(stdout) != 0 || std::ferror(stdout) || write_error != 0) {
+        // A write that failed earlier, in a flush of the command's own, left no reason.
+        if (write_error == 0) write_error = errno;
+        fmt::print(stderr, "strahl: error: cannot write to standard output{}\n",
+                   write_error != 0 ? std::string(": ") + std::strerror(write_error) : "");
+        return code == 0 ? 1 : code;
+    }
+    return code;
 }
 
 }  // namespace
