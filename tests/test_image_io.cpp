@@ -170,6 +170,14 @@ TEST_CASE("an unknown extension is bad input, found before any work", "[io]") {
     CHECK_THROWS_AS(check_output_path(std::string(STRAHL_SOURCE_DIR) + "/README.md/out.png"),
                     InputError);
     CHECK_NOTHROW(check_output_format("no/such/folder/out.png"));
+    // No name, a folder in its place, a folder that takes no new file even from root.
+    CHECK_THROWS_AS(check_output_path(""), InputError);
+    TempDir dir;
+    fs::create_directories(dir.path / "folder.png");
+    CHECK_THROWS_AS(check_output_path((dir.path / "folder.png").string()), InputError);
+    CHECK_THROWS_AS(check_output_path("/proc/self/out.png"), InputError);
+    CHECK_NOTHROW(check_output_path((dir.path / "x.png").string()));
+    CHECK(files_in(dir.path) == 1);  // its trial file is gone again
 }
 
 TEST_CASE("a failed write leaves no file and keeps the old one", "[io]") {

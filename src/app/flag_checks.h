@@ -1,10 +1,11 @@
-// The checks of the command line's numeric flags. Their numbers are plain decimal, as in scene
-// files (core/decimal_number.h): CLI11 alone reads "010" as octal eight and takes "0x10" as 16.
-// CLI11's own range check (CLI::Range) calls "abc" or "2.5" for a whole number out of range;
-// this one says what is wrong with the value.
+// The checks of the command line's values: file names, and numbers. Numbers are plain decimal,
+// as in scene files (core/decimal_number.h): CLI11 alone reads "010" as octal eight and takes
+// "0x10" as 16. CLI11's own range check (CLI::Range) calls "abc" or "2.5" for a whole number out
+// of range; these say what is wrong with the value.
 //
-// Both validators go on an option with Option::transform, not Option::check: a whole number is
-// handed on to CLI11 rewritten without its leading zeros, and check() throws a rewrite away.
+// The number validators go on an option with Option::transform, not Option::check: a whole
+// number is handed on to CLI11 rewritten without its leading zeros, and check() throws a
+// rewrite away.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -92,6 +93,15 @@ CLI::Validator in_range(T lo, std::type_identity_t<T> hi) {
             return std::string();
         },
         description.str());
+}
+
+/// A file name that is not empty: `-o ""` would otherwise mean the option's default, or none.
+inline CLI::Validator file_name() {
+    return CLI::Validator(
+        [](std::string& input) -> std::string {
+            return input.empty() ? "an empty name is not a file name" : std::string();
+        },
+        std::string());
 }
 
 }  // namespace strahl

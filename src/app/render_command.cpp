@@ -153,7 +153,8 @@ std::function<int()> add_render_command(CLI::App& app) {
     cmd->add_option("scene", args->scene, kSceneFileHelp)->required();
     cmd->add_option("-o,--output", args->output,
                     "Output image; the extension picks the format (" + supported_output_formats() +
-                        "). Default: the scene's name with .png, in the current folder");
+                        "). Default: the scene's name with .png, in the current folder")
+        ->check(file_name());
     cmd->add_option("--width", args->width, "Image width in pixels (overrides the scene)")
         ->transform(in_range(1, limits::kMaxImageSide));
     cmd->add_option("--height", args->height, "Image height in pixels (overrides the scene)")

@@ -1,6 +1,5 @@
 // `strahl view SCENE`: the render live in a window, refined step by step, with mouse camera
 // controls (src/preview/viewer.h); the window code is a module only this command loads.
-#include <filesystem>
 #include <memory>
 
 #include "app/commands.h"
@@ -32,22 +31,20 @@ std::function<int()> add_view_command(CLI::App& app) {
     cmd->add_option("--save-as", o->save_as,
                     "Where key S writes the image shown; the extension picks the format (" +
                         supported_output_formats() +
-                        "). Default: the scene's name with -view.png, in the current folder");
+                        "). Default: the scene's name with -view.png, in the current folder")
+        ->check(file_name());
     cmd->add_option("--frames", o->frames,
                     "Quit after N refinement steps (1/8 size, full size at 1 spp, the scene's "
                     "spp), or when the last is done")
         ->transform(in_range(1, 1000000));
     cmd->add_option("--screenshot", o->screenshot,
                     "Write the last image shown to this file and quit once the render is done "
-                    "(or after --frames steps)");
+                    "(or after --frames steps)")
+        ->check(file_name());
     cmd->footer(std::string("Mouse and keys in the window:\n") + viewer_key_help() +
                 "The title shows the step, its progress, samples per pixel and rays per second. "
                 "Without a display the command fails with exit code 1: use 'strahl render'.");
-    return [o] {
-        if (o->save_as.empty())
-            o->save_as = std::filesystem::path(o->scene).stem().string() + "-view.png";
-        return run_viewer(*o);
-    };
+    return [o] { return run_viewer(*o); };
 }
 
 }  // namespace strahl

@@ -397,7 +397,8 @@ std::function<int()> add_volume_command(CLI::App& app) {
         ->transform(decimal<double>());
     cmd->add_option("--map", a->map,
                     "Write the thickness map (inside length per ray, colour-mapped, with a scale "
-                    "bar) of the first view to this image; the extension picks the format");
+                    "bar) of the first view to this image; the extension picks the format")
+        ->check(file_name());
     q.map_size = 512;
     cmd->add_option("--map-size", q.map_size,
                     "Pixels along the thickness map's longer side (default 512)")

@@ -10,6 +10,7 @@
 
 #include "core/diag.h"
 #include "core/file_extension.h"
+#include "core/file_output.h"
 
 namespace strahl {
 
@@ -48,14 +49,28 @@ void check_output_format(const std::string& path) {
 }
 
 void check_output_path(const std::string& path) {
+    namespace fs = std::filesystem;
+    if (path.empty()) throw InputError("cannot write '': an empty name is not a file name");
     check_output_format(path);
     // The file is created only once the image is done (beside it, then renamed): a folder
-    // that is not there would otherwise be found after the whole render.
-    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    // that is not there, or takes no new files, would otherwise be found after the whole render.
+    fs::path target;
+    try {
+        target = resolve_output(path);
+    } catch (const RuntimeFailure& e) {
+        throw InputError("cannot write '" + path + "': " + e.what());
+    }
+    const fs::path folder = target.parent_path();
     std::error_code ec;
-    if (!folder.empty() && !std::filesystem::is_directory(folder, ec))
+    if (!folder.empty() && !fs::is_directory(folder, ec))
         throw InputError("cannot write '" + path + "': there is no folder '" + folder.string() +
                          "'");
+    if (fs::is_directory(target, ec))
+        throw InputError("cannot write '" + path + "': it is a folder");
+    if (std::string why = cannot_create_beside(target); !why.empty())
+        throw InputError("cannot write '" + path + "': the folder '" +
+                         (folder.empty() ? std::string(".") : folder.string()) +
+                         "' takes no new file (" + why + ")");
 }
 
 unsigned char encode_srgb8_exact(float linear) {

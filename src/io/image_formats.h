@@ -21,9 +21,10 @@ const FormatInfo* find_format(const std::string& path);
 /// Throws InputError unless the path's extension names a format we write.
 void check_output_format(const std::string& path);
 
-/// Throws InputError unless the path's extension names a format we write and its folder
-/// exists: what the commands check before any rendering, so a bad -o costs nothing and creates
-/// nothing. (A folder gone by the time of the write is the write's failure.)
+/// Throws InputError unless the path is not empty, its extension names a format we write, it
+/// is no folder, and its folder (behind its symbolic links) exists and takes a new file: what
+/// the commands check before any rendering, so a bad -o costs nothing and leaves nothing. (A
+/// folder gone by the time of the write is the write's failure.)
 void check_output_path(const std::string& path);
 
 /// The formats strahl writes, for --help: "png jpg jpeg tif tiff ppm bmp tga exr hdr".

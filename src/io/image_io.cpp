@@ -71,7 +71,12 @@ void write_image(const std::string& path, const Image& image) {
         pixel_type = OIIO::TypeDesc::UINT8;
     }
 
-    fs::path target(path);
+    fs::path target;
+    try {
+        target = resolve_output(path);
+    } catch (const RuntimeFailure& e) {
+        throw RuntimeFailure(fmt::format("cannot write '{}': {}", path, e.what()));
+    }
     fs::path temp = temporary_path(target);
     auto out = OIIO::ImageOutput::create(path);
     if (!out) throw RuntimeFailure(fmt::format("cannot write '{}': {}", path, OIIO::geterror()));

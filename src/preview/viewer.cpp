@@ -156,6 +156,14 @@ void reload(Viewer& v) {
     }
 }
 
+/// Where key S writes: --save-as, or by default the scene's name with -view.png in the current
+/// folder. The default is not checked before the window opens: a folder that takes no new
+/// file should not stop a look at a scene, and a failed save is reported in the window.
+std::string save_path(const ViewerOptions& options) {
+    if (!options.save_as.empty()) return options.save_as;
+    return fs::path(options.scene).stem().string() + "-view.png";
+}
+
 void save(Viewer& v, const std::string& path) {
     if (!v.shown) throw RuntimeFailure("there is no image yet to write to '" + path + "'");
     write_image_via_module(path, v.shown->image);
@@ -174,8 +182,8 @@ void on_key(Viewer& v, int key) {
             break;
         case 'S':
             try {
-                save(v, v.options.save_as);
-                say(v, "wrote " + v.options.save_as);
+                save(v, save_path(v.options));
+                say(v, "wrote " + save_path(v.options));
             } catch (const std::runtime_error& e) {
                 fmt::print(stderr, "strahl: error: {}\n", e.what());
                 say(v, std::string("cannot save: ") + e.what());

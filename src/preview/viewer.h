@@ -11,7 +11,7 @@ struct ViewerOptions {
     std::string scene;
     int width = 0, height = 0, samples = 0, max_depth = 0;  ///< > 0 overrides the scene's
     int threads = 0;                                        ///< render threads; 0: cores - 1
-    std::string save_as;                                    ///< where key S writes
+    std::string save_as;     ///< where key S writes; empty: the scene's name with -view.png
     std::string screenshot;  ///< scripted: write the last image here, then exit
     int frames = 0;          ///< scripted: stop after this many refinement steps (0: no limit)
 };
