@@ -150,3 +150,27 @@ TEST_CASE("camera: orthographic rays are parallel and spread over the view", "[c
     CHECK_THAT(distance(right.origin, Vec3{-4.0, 0.0, -5.0}), WithinAbs(0.0, kExact));
     CHECK_THAT(distance(top.origin, Vec3{0.0, 2.0, -5.0}), WithinAbs(0.0, kExact));
 }
+
+TEST_CASE("camera: up and the view direction are directions, of any length", "[camera]") {
+    const CameraRig reference = make_camera_rig(perspective(50.0), 40, 30);
+    // glm::normalize squared these to 0: 'up 0 0 1e-200' gave NaN rays and an empty image.
+    for (double scale : {1e-200, 1e-300, 5e-324, 1e-150, 3.0, 1e12}) {
+        CAPTURE(scale);
+        Camera cam = perspective(50.0);
+        cam.up *= scale;
+        CameraRig rig = make_camera_rig(cam, 40, 30);
+        CHECK_THAT(distance(rig.right, reference.right), WithinAbs(0.0, kExact));
+        CHECK_THAT(distance(rig.up, reference.up), WithinAbs(0.0, kExact));
+    }
+    // An eye at the origin and a look_at 1e-200 from it: a direction like any other.
+    for (double scale : {1e-200, 1e-300, 1e-150, 1e12}) {
+        CAPTURE(scale);
+        Camera cam = perspective(50.0);
+        cam.eye = Vec3{0.0};
+        cam.look_at = Vec3{3.0 * scale, 4.0 * scale, 0.0};
+        CameraRig rig = make_camera_rig(cam, 40, 30);
+        Ray ray = camera_ray(rig, 7.5, 3.5), expected = camera_ray(reference, 7.5, 3.5);
+        CHECK_THAT(distance(rig.forward, reference.forward), WithinAbs(0.0, kExact));
+        CHECK_THAT(distance(ray.dir, expected.dir), WithinAbs(0.0, kExact));
+    }
+}

@@ -228,6 +228,31 @@ TEST_CASE("numbers on the command line are plain decimal, as in scene files", "[
     CHECK(box.file_count() == 3);  // the scene, r.png and m.png
 }
 
+TEST_CASE("sizes are judged relative to the scene: a tiny up is an up, a flat scale is refused",
+          "[cli]") {
+    Sandbox box;
+    const std::string scene = kSmallScene;
+    box.write("plain.scene", scene);
+    const std::string tiny = "up 0 1e-200 0";  // was an empty image: every ray NaN
+    std::string with_tiny = scene;
+    with_tiny.replace(with_tiny.find("fov 50"), 6, tiny + " fov 50");
+    box.write("tiny.scene", with_tiny);
+    REQUIRE(box.run(strahl("render plain.scene -q -o plain.png")).code == 0);
+    REQUIRE(box.run(strahl("render tiny.scene -q -o tiny.png")).code == 0);
+    CHECK(box.read("tiny.png") == box.read("plain.png"));
+    // Was "volume 0 ± 0", exit 0.
+    box.write("flat.scene",
+              std::string(kSmallScene) + "sphere { center 0 0 0  radius 1  scale 1e-200 1 1 }\n");
+    for (const char* command : {"volume flat.scene", "render flat.scene -o flat.png"}) {
+        CAPTURE(command);
+        Result r = box.run(strahl(command));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::StartsWith("flat.scene:10:34: error: the transform squashes the "
+                                            "shape flat"));
+        CHECK(r.out.empty());
+    }
+}
+
 TEST_CASE("a region outside the image is exit 2", "[cli]") {
     Sandbox box;
     box.write("small.scene", kSmallScene);

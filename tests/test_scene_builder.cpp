@@ -470,6 +470,30 @@ TEST_CASE("builder: transform steps apply in the order written", "[builder][tran
     CHECK(std::holds_alternative<Sphere>(s.primitives[2].shape));  // no steps: not wrapped
 }
 
+TEST_CASE("builder: a transform may squash a shape to kFlatRel of its width, not flatter",
+          "[builder][transform]") {
+    const std::string sphere = std::string(kCamera) + "sphere { center 0 0 0  radius 1  ";
+    // Judged against the largest factor, whatever the scene's size; turned or not.
+    for (const char* steps :
+         {"scale 1 1 1e-9", "scale 1e-9 1 1", "scale 1e-8 1e-8 1e-17", "scale 1e3 1e3 1e-6",
+          "scale 1 1 1e-5  rotate 1 2 3 40  scale 1e-4", "scale 1e-100"}) {
+        CAPTURE(steps);
+        CHECK_NOTHROW(load(sphere + steps + " }"));
+    }
+    for (const char* steps : {"scale 1 1 9e-10", "scale 1e-200 1 1", "scale 1e3 1e3 1e-7",
+                              "scale 1e-5 1 1  rotate 0 0 1 30  scale 1 1e-5 1"}) {
+        CAPTURE(steps);
+        CHECK_THAT(load_error(sphere + steps + " }"),
+                   Catch::Contains("error: the transform squashes the shape flat"));
+    }
+    CHECK_THAT(load_error(sphere + "scale 1 1 9e-10 }"),
+               Catch::Contains("it shrinks it 1.11e+09 times more in one direction"));
+    // A mesh is placed by the same steps.
+    CHECK_THAT(load_error(std::string(kCamera) + "mesh { file \"" STRAHL_SOURCE_DIR
+                                                 "/scenes/meshes/gem.obj\"  scale 1 1e-10 1 }"),
+               Catch::Contains("the transform squashes the shape flat"));
+}
+
 TEST_CASE("builder: CSG blocks", "[builder][csg]") {
     Scene s =
         load(std::string(kCamera) +

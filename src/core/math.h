@@ -18,6 +18,15 @@ inline double max_abs_component(const Vec3& v) {
     return std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
 }
 
+/// v / |v| for a finite non-zero v of any length. glm::normalize squares the components, and
+/// below 1.5e-154 the squares underflow to 0 (a camera 'up 0 1e-200 0' made every ray NaN), so
+/// a vector that short is first divided by its largest component; a longer one keeps
+/// glm::normalize's bits.
+inline Vec3 normalized(const Vec3& v) {
+    const double m = max_abs_component(v);
+    return m >= 1e-150 ? glm::normalize(v) : glm::normalize(v / m);
+}
+
 inline bool is_finite(const Vec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }

@@ -48,6 +48,14 @@ inline constexpr double kShadowEps = 1e-9;
 /// Two vectors are parallel when |a×b| <= kDegenerateRel·|a|·|b| (e.g. camera up vs. view).
 inline constexpr double kDegenerateRel = 1e-9;
 
+/// A shape's transform must stretch it by at least this fraction of its greatest stretch in
+/// every direction (1 / the condition number of its linear part); flatter, and rounding
+/// decides what the rays see. A ray's rounding, taken into the shape's own space, grows with
+/// the squash: a sphere squashed to 1e-12 of its width and seen from 700 widths away lost 1.3 %
+/// of its volume and at 1e-11 1e-4, while at 1e-9 it measured as well as a round one. A
+/// surface that is meant to be flat is a polygon or a plane.
+inline constexpr double kFlatRel = 1e-9;
+
 /// A polygon's vertices may lie this fraction of its size off its plane (rounding in the
 /// input); farther, and it is not planar.
 inline constexpr double kPlanarRel = 1e-6;

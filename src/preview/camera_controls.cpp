@@ -28,7 +28,7 @@ Vec3 rotate(const Vec3& v, const Vec3& axis, double angle) {
 }  // namespace
 
 void orbit(Camera& camera, double dx, double dy) {
-    Vec3 up = glm::normalize(camera.up);
+    Vec3 up = normalized(camera.up);
     Vec3 offset = camera.eye - camera.look_at;
     // Dragging right carries the scene right, so the eye goes left: against the camera's right
     // (forward × up, which is up × offset).

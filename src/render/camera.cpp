@@ -11,8 +11,10 @@ CameraRig make_camera_rig(const Camera& camera, int width, int height) {
     rig.eye = camera.eye;
     rig.width = width;
     rig.height = height;
-    rig.forward = glm::normalize(camera.look_at - camera.eye);
-    rig.right = glm::normalize(glm::cross(rig.forward, camera.up));
+    // The scene builder judged up and the view direction as directions, whatever their length:
+    // so are they taken here.
+    rig.forward = normalized(camera.look_at - camera.eye);
+    rig.right = normalized(glm::cross(rig.forward, normalized(camera.up)));
     rig.up = glm::cross(rig.right, rig.forward);
     double aspect = static_cast<double>(width) / static_cast<double>(height);
     if (camera.projection == Projection::perspective) {

@@ -2,6 +2,10 @@
 // transform steps in the order written, and CSG blocks with the shapes inside them.
 #include "scene/shape_reader.h"
 
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -230,6 +234,17 @@ Shape read_primitive(BlockReader& r) {
     return read_plane(r);
 }
 
+/// max over rows of the sum of |entries|: the matrix norm that makes ‖A‖·‖A⁻¹‖ the exact ratio
+/// of the greatest to the least factor of a scale along the axes (within 3 of the ratio of
+/// singular values for any matrix).
+double max_row_sum(const Mat3& m) {
+    double largest = 0.0;
+    for (int row = 0; row < 3; ++row)
+        largest =
+            std::max(largest, std::abs(m[0][row]) + std::abs(m[1][row]) + std::abs(m[2][row]));
+    return largest;
+}
+
 }  // namespace
 
 /// The transform steps in the order written, composed into one map (nothing if there are none).
@@ -269,6 +284,16 @@ std::optional<Affine> read_transform(BlockReader& r) {
         throw InputError(steps.back()->loc,
                          "the transform steps squash the shape flat: their scales multiply to "
                          "almost 0");
+    }
+    // Judged relative to the map's own size: a sphere scaled by 1e-200 along one axis passed
+    // the test against 0 above and measured 0 ± 0.
+    double squash = max_row_sum(to_world.linear) * max_row_sum(to_local.linear);
+    if (!(squash * kFlatRel <= 1.0)) {
+        throw InputError(steps.back()->loc,
+                         fmt::format("the transform squashes the shape flat: it shrinks it {:.3g} "
+                                     "times more in one direction than in another (at most "
+                                     "{:.3g}; for a flat surface, use a polygon or a plane)",
+                                     squash, 1.0 / kFlatRel));
     }
     return to_world;
 }
