@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <string>
 #include <utility>
 
@@ -151,5 +152,65 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
         Result d = box.run(strahl("volume solids.scene --dir 0 0 0"));
         CHECK(d.code == 2);
         CHECK_THAT(d.err, Catch::Contains("non-zero"));
+    }
+}
+
+TEST_CASE("volume: notes and errors name a solid's kind once", "[volume]") {
+    Sandbox box;
+    // Each left-out or unbounded shape, with and without a name: a message said "the cylinder
+    // cylinder at ..." and "the intersection intersection at ..." where it had no name.
+    box.write("open.scene", R"(sphere { center 0 0 0  radius 1 }
+cylinder { base 3 0 0  top 3 1 0  radius 0.5  open }
+cone "funnel" { base -3 0 0  top -3 1 0  base_radius 0.5  top_radius 0.2  open }
+plane { point 0 -1 0  normal 0 1 0 }
+plane "wall" { point 0 0 9  normal 0 0 -1 }
+cylinder { base 0 5 0  top 1 5 0  radius 0.5  open  rotate 0 1 0 30 }
+)");
+    box.write("wedge.scene",
+              "intersection {\n  plane { point 0 0 0  normal 0 1 0 }\n"
+              "  plane { point 0 0 0  normal 1 0 0 }\n}\n");
+    box.write("pipe.scene", "cylinder { base 0 0 0  top 0 1 0  radius 1  infinite }\n");
+    box.write("named.scene", "cylinder \"pipe\" { base 0 0 0  top 0 1 0  radius 1  infinite }\n");
+    Result open = box.run(strahl("volume open.scene --rays 32"));
+    REQUIRE(open.code == 0);
+    for (const char* note : {
+             "  note: left out the open cylinder at open.scene:2:1: an open surface encloses "
+             "no volume\n",
+             "  note: left out the open cone 'funnel': an open surface encloses no volume\n",
+             "  note: left out the plane at open.scene:4:1: a half-space has no finite volume\n",
+             "  note: left out the plane 'wall': a half-space has no finite volume\n",
+             "  note: left out the open cylinder at open.scene:6:1: an open surface encloses "
+             "no volume\n",
+         })
+        CHECK_THAT(open.out, Catch::Contains(note));
+    const std::pair<const char*, const char*> refused[] = {
+        {"wedge", "wedge.scene:1:1: error: the intersection at wedge.scene:1:1 is unbounded"},
+        {"pipe", "pipe.scene:1:1: error: the cylinder at pipe.scene:1:1 is unbounded"},
+        {"named", "named.scene:1:1: error: the cylinder 'pipe' is unbounded"},
+    };
+    for (const auto& [scene, message] : refused) {
+        CAPTURE(scene);
+        Result r = box.run(strahl(std::string("volume ") + scene + ".scene --rays 32"));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::StartsWith(message));
+    }
+    // No word twice in a row anywhere in what the commands say about these scenes.
+    const std::regex doubled(R"(\b([A-Za-z]+) \1\b)");
+    box.write("csg.scene", R"(perspective { eye 0 0.5 -6  look_at 0 0.5 0 }
+point_light { position 3 4 -5 }
+intersection { sphere { center 0 0 0  radius 1 }  box { min -0.8 -0.8 -0.8  max 0.8 0.8 0.8 } }
+cylinder { base 2 0 0  top 2 1 0  radius 0.5  open }
+)");
+    for (const char* command :
+         {"volume open.scene --rays 32", "volume open.scene --rays 32 --json", "volume wedge.scene",
+          "volume pipe.scene", "volume named.scene", "volume csg.scene --rays 32",
+          "volume csg.scene --rays 32 --camera scene", "ray csg.scene --from 0 0 -6 --dir 0 0 1",
+          "ray csg.scene --from 2 0.5 -6 --dir 0 0 1",
+          "ray open.scene --from 3 0.5 -6 --dir 0 0 1 --json",
+          "ray wedge.scene --from 0.5 0.5 -6 --dir 0 0 1"}) {
+        CAPTURE(command);
+        Result r = box.run(strahl(command));
+        CHECK_FALSE(std::regex_search(r.out, doubled));
+        CHECK_FALSE(std::regex_search(r.err, doubled));
     }
 }

@@ -19,6 +19,13 @@ std::string label(const Primitive& p) {
     return fmt::format("{} at {}", shape_name(p.shape), to_string(p.loc));
 }
 
+/// "cylinder 'pipe'", or "cylinder at a.scene:3:1" for one without a name: a label that always
+/// says the kind once, for "the ..." and "left out the open ...".
+std::string kind_and_label(const Primitive& p) {
+    if (!p.name.empty()) return fmt::format("{} '{}'", shape_name(p.shape), p.name);
+    return label(p);
+}
+
 /// The measured part of the scene: its bounded solids and its bare surfaces (which may close
 /// around a volume, like a mesh); planes and open surfaces are left out with a note.
 struct Selection {
@@ -34,18 +41,17 @@ Selection select_solids(const Scene& scene) {
         const Shape& base = untransformed(p.shape);  // a moved plane is still a plane
         bool is_surface = is_bare_surface(p.shape);
         if (std::holds_alternative<Plane>(base)) {
-            sel.notes.push_back(
-                fmt::format("left out the plane {}: a half-space has no finite volume", label(p)));
+            sel.notes.push_back(fmt::format("left out the {}: a half-space has no finite volume",
+                                            kind_and_label(p)));
             continue;
         }
         if (!bounds(p.shape).finite())
-            throw InputError(p.loc, fmt::format("the {} {} is unbounded, so its volume is "
+            throw InputError(p.loc, fmt::format("the {} is unbounded, so its volume is "
                                                 "infinite (give it two ends, or leave it out)",
-                                                shape_name(p.shape), label(p)));
+                                                kind_and_label(p)));
         if (!is_surface && !is_solid(p.shape)) {
-            sel.notes.push_back(
-                fmt::format("left out the open {} {}: an open surface encloses no volume",
-                            shape_name(p.shape), label(p)));
+            sel.notes.push_back(fmt::format(
+                "left out the open {}: an open surface encloses no volume", kind_and_label(p)));
             continue;
         }
         sel.scene.primitives.push_back(p);
