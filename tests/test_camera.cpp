@@ -153,7 +153,7 @@ TEST_CASE("camera: orthographic rays are parallel and spread over the view", "[c
 
 TEST_CASE("camera: up and the view direction are directions, of any length", "[camera]") {
     const CameraRig reference = make_camera_rig(perspective(50.0), 40, 30);
-    // glm::normalize squared these to 0: 'up 0 0 1e-200' gave NaN rays and an empty image.
+    // glm::normalize squares these to 0: 'up 0 0 1e-200' would give NaN rays, an empty image.
     for (double scale : {1e-200, 1e-300, 5e-324, 1e-150, 3.0, 1e12}) {
         CAPTURE(scale);
         Camera cam = perspective(50.0);

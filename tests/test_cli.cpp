@@ -185,7 +185,7 @@ TEST_CASE("a mistyped command or flag value says what is wrong, exit 2", "[cli]"
 TEST_CASE("numbers on the command line are plain decimal, as in scene files", "[cli]") {
     Sandbox box;
     box.write("small.scene", kSmallScene);
-    // CLI11 alone read a leading zero as octal: this was a 16x16 region of a 32x24 image, 8 spp.
+    // CLI11 alone reads a leading zero as octal: this would be a 16x16 region of 32x24, 8 spp.
     Result r = box.run(strahl(
         "render small.scene -o r.png --width 040 --height 030 --spp 010 --region 0000 0010 0020 "
         "0030"));
@@ -198,7 +198,7 @@ TEST_CASE("numbers on the command line are plain decimal, as in scene files", "[
     CHECK(v.code == 0);
     CHECK_THAT(v.out, Catch::Contains("20 rays per side, 3 views x 10 lattices"));
     CHECK_THAT(v.out, Catch::Contains("wrote m.png (20x"));
-    // Another base (which CLI11 took: 0x10 was 16), inf, nan or a C99 hex float is refused,
+    // Another base (CLI11 alone takes 0x10 as 16), inf, nan or a C99 hex float is refused,
     // for every command.
     const std::pair<const char*, const char*> refused[] = {
         {"render small.scene --width 0x10",
@@ -233,14 +233,14 @@ TEST_CASE("sizes are judged relative to the scene: a tiny up is an up, a flat sc
     Sandbox box;
     const std::string scene = kSmallScene;
     box.write("plain.scene", scene);
-    const std::string tiny = "up 0 1e-200 0";  // was an empty image: every ray NaN
+    const std::string tiny = "up 0 1e-200 0";  // every ray NaN if the frame underflows
     std::string with_tiny = scene;
     with_tiny.replace(with_tiny.find("fov 50"), 6, tiny + " fov 50");
     box.write("tiny.scene", with_tiny);
     REQUIRE(box.run(strahl("render plain.scene -q -o plain.png")).code == 0);
     REQUIRE(box.run(strahl("render tiny.scene -q -o tiny.png")).code == 0);
     CHECK(box.read("tiny.png") == box.read("plain.png"));
-    // Was "volume 0 ± 0", exit 0.
+    // Judged against 0, it measures "volume 0 ± 0", exit 0.
     box.write("flat.scene",
               std::string(kSmallScene) + "sphere { center 0 0 0  radius 1  scale 1e-200 1 1 }\n");
     for (const char* command : {"volume flat.scene", "render flat.scene -o flat.png"}) {

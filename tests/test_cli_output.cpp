@@ -128,8 +128,8 @@ TEST_CASE("output: an empty file name is refused, not taken for the default", "[
     Sandbox box;
     box.write("s.scene", kScene);
     const std::pair<const char*, const char*> commands[] = {
-        {"render s.scene -o ''", "--output"},  // wrote s.png
-        {"volume s.scene --map ''", "--map"},  // wrote no map
+        {"render s.scene -o ''", "--output"},  // not the default s.png
+        {"volume s.scene --map ''", "--map"},  // not "no map"
         {"view s.scene --save-as ''", "--save-as"},
         {"view s.scene --screenshot ''", "--screenshot"},
     };

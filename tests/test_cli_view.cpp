@@ -130,7 +130,7 @@ TEST_CASE("view: --frames stops after that many refinement steps", "[view]") {
 TEST_CASE("view: its numbers are plain decimal", "[view]") {
     Sandbox box;
     box.write("small.scene", kScene);
-    // CLI11 alone read a leading zero as octal: this was an 8x10 image.
+    // CLI11 alone reads a leading zero as octal: this would be an 8x10 image.
     Result v = box.run(on_virtual_display(
         box, strahl("view small.scene --width 010 --height 012 --frames 02 --screenshot a.png")));
     INFO(v.err);

@@ -157,8 +157,8 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
 
 TEST_CASE("volume: notes and errors name a solid's kind once", "[volume]") {
     Sandbox box;
-    // Each left-out or unbounded shape, with and without a name: a message said "the cylinder
-    // cylinder at ..." and "the intersection intersection at ..." where it had no name.
+    // Each left-out or unbounded shape, with and without a name: the kind put before a label
+    // that begins with it reads "the cylinder cylinder at ...", "the intersection intersection".
     box.write("open.scene", R"(sphere { center 0 0 0  radius 1 }
 cylinder { base 3 0 0  top 3 1 0  radius 0.5  open }
 cone "funnel" { base -3 0 0  top -3 1 0  base_radius 0.5  top_radius 0.2  open }

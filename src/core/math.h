@@ -19,8 +19,8 @@ inline double max_abs_component(const Vec3& v) {
 }
 
 /// v / |v| for a finite non-zero v of any length. glm::normalize squares the components, and
-/// below 1.5e-154 the squares underflow to 0 (a camera 'up 0 1e-200 0' made every ray NaN), so
-/// a vector that short is first divided by its largest component; a longer one keeps
+/// below 1.5e-154 the squares underflow to 0 (a camera 'up 0 1e-200 0' would make every ray NaN),
+/// so a vector that short is first divided by its largest component; a longer one keeps
 /// glm::normalize's bits.
 inline Vec3 normalized(const Vec3& v) {
     const double m = max_abs_component(v);

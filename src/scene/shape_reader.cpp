@@ -285,8 +285,8 @@ std::optional<Affine> read_transform(BlockReader& r) {
                          "the transform steps squash the shape flat: their scales multiply to "
                          "almost 0");
     }
-    // Judged relative to the map's own size: a sphere scaled by 1e-200 along one axis passed
-    // the test against 0 above and measured 0 ± 0.
+    // Judged relative to the map's own size: a sphere scaled by 1e-200 along one axis passes
+    // the test against 0 above, and would measure 0 ± 0.
     double squash = max_row_sum(to_world.linear) * max_row_sum(to_local.linear);
     if (!(squash * kFlatRel <= 1.0)) {
         throw InputError(steps.back()->loc,
