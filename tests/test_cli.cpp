@@ -201,7 +201,81 @@ TEST_CASE("a mistyped command or flag value says what is wrong, exit 2", "[cli]"
     }
     Result nan = box.run(strahl("volume small.scene --margin nan"));
     CHECK(nan.code == 2);
-    CHECK_THAT(nan.err, Catch::StartsWith("strahl: error: --margin: nan is not from 1 to 100"));
+    CHECK_THAT(nan.err, Catch::StartsWith("strahl: error: --margin: 'nan' is not a number\n"));
+    Result huge = box.run(strahl("volume small.scene --margin 1e999"));
+    CHECK(huge.code == 2);
+    CHECK_THAT(huge.err, Catch::StartsWith("strahl: error: --margin: 1e999 is not from 1 to 100"));
+}
+
+TEST_CASE("numbers on the command line are plain decimal, as in scene files", "[cli]") {
+    Sandbox box;
+    box.write("small.scene", kSmallScene);
+    // CLI11 alone reads a leading zero as octal: this would be a 16x16 region of 32x24, 8 spp.
+    Result r = box.run(strahl(
+        "render small.scene -o r.png --width 040 --height 030 --spp 010 --region 0000 0010 0020 "
+        "0030"));
+    CHECK(r.code == 0);
+    CHECK_THAT(r.out, Catch::StartsWith("20x20 (region of 40x30), 10 spp,"));
+    CHECK(box.run(strahl("render small.scene -o r.png --width 08 --height +09 -q")).code == 0);
+    Result v =
+        box.run(strahl("volume small.scene --rays 020 --views 03 --replicas 010 --margin 01.5e0 "
+                       "--map m.png --map-size 020"));
+    CHECK(v.code == 0);
+    CHECK_THAT(v.out, Catch::Contains("20 rays per side, 3 views x 10 lattices"));
+    CHECK_THAT(v.out, Catch::Contains("wrote m.png (20x"));
+    // Another base (CLI11 alone takes 0x10 as 16), inf, nan or a C99 hex float is refused,
+    // for every command.
+    const std::pair<const char*, const char*> refused[] = {
+        {"render small.scene --width 0x10",
+         "--width: '0x10' is not a whole number (numbers are "
+         "plain decimal, as in scene files)"},
+        {"render small.scene --region 0 0 0X10 10", "--region: '0X10' is not a whole number"},
+        {"render small.scene --threads 0b11", "--threads: '0b11' is not a whole number"},
+        {"render small.scene --spp 1e1", "--spp: '1e1' is not a whole number"},
+        {"volume small.scene --rays 0x40", "--rays: '0x40' is not a whole number"},
+        {"volume small.scene --margin 0x1p1",
+         "--margin: '0x1p1' is not a number (numbers are "
+         "plain decimal, as in scene files)"},
+        {"volume small.scene --dir 0x1 1 1", "--dir: '0x1' is not a number"},
+        {"volume small.scene --dir inf 1 1", "--dir: 'inf' is not a number"},
+        {"volume small.scene --exact 0x10", "--exact: '0x10' is not a number"},
+        {"ray small.scene --from 0 0 -0x5 --dir 0 0 1", "--from: '-0x5' is not a number"},
+        {"ray small.scene --from 0 0 -5 --to 0 0 nan", "--to: 'nan' is not a number"},
+        {"view small.scene --frames 0x2", "--frames: '0x2' is not a whole number"},
+        {"view small.scene --width 0x10", "--width: '0x10' is not a whole number"},
+    };
+    for (const auto& [command, message] : refused) {
+        CAPTURE(command);
+        Result bad = box.run("env -u DISPLAY -u WAYLAND_DISPLAY " + strahl(command));
+        CHECK(bad.code == 2);
+        CHECK_THAT(bad.err, Catch::StartsWith(std::string("strahl: error: ") + message));
+    }
+    CHECK(box.file_count() == 3);  // the scene, r.png and m.png
+}
+
+TEST_CASE("sizes are judged relative to the scene: a tiny up is an up, a flat scale is refused",
+          "[cli]") {
+    Sandbox box;
+    const std::string scene = kSmallScene;
+    box.write("plain.scene", scene);
+    const std::string tiny = "up 0 1e-200 0";  // every ray NaN if the frame underflows
+    std::string with_tiny = scene;
+    with_tiny.replace(with_tiny.find("fov 50"), 6, tiny + " fov 50");
+    box.write("tiny.scene", with_tiny);
+    REQUIRE(box.run(strahl("render plain.scene -q -o plain.png")).code == 0);
+    REQUIRE(box.run(strahl("render tiny.scene -q -o tiny.png")).code == 0);
+    CHECK(box.read("tiny.png") == box.read("plain.png"));
+    // Judged against 0, it measures "volume 0 ± 0", exit 0.
+    box.write("flat.scene",
+              std::string(kSmallScene) + "sphere { center 0 0 0  radius 1  scale 1e-200 1 1 }\n");
+    for (const char* command : {"volume flat.scene", "render flat.scene -o flat.png"}) {
+        CAPTURE(command);
+        Result r = box.run(strahl(command));
+        CHECK(r.code == 2);
+        CHECK_THAT(r.err, Catch::StartsWith("flat.scene:10:34: error: the transform squashes the "
+                                            "shape flat"));
+        CHECK(r.out.empty());
+    }
 }
 
 TEST_CASE("a region outside the image is exit 2", "[cli]") {

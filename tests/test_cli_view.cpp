@@ -129,6 +129,27 @@ TEST_CASE("view: --frames stops after that many refinement steps", "[view]") {
     CHECK_THAT(one.out, Catch::Contains("wrote b.png (64x48, 1 spp)"));
 }
 
+TEST_CASE("view: its numbers are plain decimal", "[view]") {
+    Sandbox box;
+    box.write("small.scene", kScene);
+    // CLI11 alone reads a leading zero as octal: this would be an 8x10 image.
+    Result v = box.run(on_virtual_display(
+        box, strahl("view small.scene --width 010 --height 012 --frames 02 --screenshot a.png")));
+    INFO(v.err);
+    REQUIRE(v.code == 0);
+    CHECK_THAT(v.out, Catch::Contains("wrote a.png (10x12, 1 spp)"));
+}
+
+TEST_CASE("view: a line that cannot reach stdout is exit 1", "[view]") {
+    Sandbox box;
+    box.write("small.scene", kScene);
+    Result v = box.run(on_virtual_display(
+        box,
+        "sh -c \"" + strahl("view small.scene --frames 1 --screenshot a.png") + " >/dev/full\""));
+    CHECK(v.code == 1);
+    CHECK_THAT(v.err, Catch::Contains("strahl: error: cannot write to standard output"));
+}
+
 TEST_CASE("view: an edit with an error is reported and the viewer keeps running", "[view]") {
     Sandbox box;
     box.write("live.scene", kScene);

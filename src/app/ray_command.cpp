@@ -12,6 +12,7 @@
 
 #include "accel/bvh.h"
 #include "app/commands.h"
+#include "app/flag_checks.h"
 #include "core/diag.h"
 #include "core/file_extension.h"
 #include "core/file_output.h"
@@ -272,27 +273,34 @@ std::function<int()> add_ray_command(CLI::App& app) {
         "Explain one ray: its crossings (each checked against the surface's equation), its "
         "segments by the coursework's categories, what it adds to a volume, and its shading");
     cmd->add_option("scene", a->scene, kSceneFileHelp)->required();
-    cmd->add_option("--from", a->from, "The ray's origin")->expected(3)->type_name("X Y Z");
+    cmd->add_option("--from", a->from, "The ray's origin")
+        ->expected(3)
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--dir", a->dir, "Its direction (t is measured in units of it)")
         ->expected(3)
-        ->type_name("X Y Z");
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--to", a->to,
                     "A second point: the direction is --to minus --from, so the "
                     "point is at t = 1")
         ->expected(3)
-        ->type_name("X Y Z");
+        ->type_name("X Y Z")
+        ->transform(decimal<double>());
     cmd->add_option("--pixel", a->pixel,
                     "Instead of --from: the scene camera's ray through pixel (X, Y) of the "
                     "scene's image, counted from 0, x to the right and y down from the top-left "
                     "corner (as --region); without --sample the pixel's centre, where the AOVs "
                     "look")
         ->expected(2)
-        ->type_name("X Y");
+        ->type_name("X Y")
+        ->transform(decimal<int>());
     CLI::Option* sample =
         cmd->add_option("--sample", a->sample,
                         "With --pixel: sample K of the pixel's pattern, counted from 0 (0 to the "
                         "scene's samples - 1), exactly the ray strahl render traces")
-            ->type_name("K");
+            ->type_name("K")
+            ->transform(decimal<int>());
     cmd->add_option("--count", a->count, "What is inside: winding (default) or parity")
         ->check(CLI::IsMember({"winding", "parity"}));
     cmd->add_option("--svg", a->svg,

@@ -153,6 +153,12 @@ std::string describe_primitive(const Primitive& p) {
     return fmt::format("the {} at {}", shape_name(p.shape), to_string(p.loc));
 }
 
+std::string describe_kind(const Primitive& p, const char* adjective) {
+    if (!p.name.empty())
+        return fmt::format("the {}{} '{}'", adjective, shape_name(p.shape), p.name);
+    return fmt::format("the {}{} at {}", adjective, shape_name(p.shape), to_string(p.loc));
+}
+
 SolidSelection select_solids(const Scene& scene) {
     SolidSelection sel;
     sel.scene.source = scene.source;
@@ -166,7 +172,7 @@ SolidSelection select_solids(const Scene& scene) {
         const Shape& base = untransformed(p.shape);
         if (std::holds_alternative<Plane>(base)) {
             sel.left_out.push_back(
-                {describe_primitive(p), "a half-space has no finite volume", p.loc, 0, 0});
+                {describe_kind(p), "a half-space has no finite volume", p.loc, 0, 0});
             continue;
         }
         Bounds box = bounds(p.shape);
@@ -174,13 +180,13 @@ SolidSelection select_solids(const Scene& scene) {
             sel.empty.push_back(
                 fmt::format("{} is empty: its parts' boxes do not overlap, so its "
                             "volume is 0",
-                            describe_primitive(p)));
+                            describe_kind(p)));
             continue;
         }
         if (!box.finite())
             throw InputError(p.loc, fmt::format("{} is unbounded, so its volume is infinite (give "
                                                 "it two ends, or leave it out)",
-                                                describe_primitive(p)));
+                                                describe_kind(p)));
         if (std::holds_alternative<TriangleMesh>(base)) {
             origins.push_back({&p, {}});
             meshes.emplace_back();
@@ -195,10 +201,7 @@ SolidSelection select_solids(const Scene& scene) {
         }
         if (!is_solid(p.shape)) {
             sel.left_out.push_back(
-                {p.name.empty()
-                     ? fmt::format("the open {} at {}", shape_name(p.shape), to_string(p.loc))
-                     : describe_primitive(p),
-                 "an open surface encloses no volume", p.loc, 0, 0});
+                {describe_kind(p, "open "), "an open surface encloses no volume", p.loc, 0, 0});
             continue;
         }
         sel.scene.primitives.push_back(p);

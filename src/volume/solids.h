@@ -49,5 +49,8 @@ SolidSelection select_solids(const Scene& scene);
 
 /// "'name'" for a named primitive, or "the sphere at a.scene:3:1".
 std::string describe_primitive(const Primitive& p);
+/// "the cylinder 'pipe'" or "the cylinder at a.scene:3:1", with `adjective` ("open ") before
+/// the kind: the kind said once, named or not.
+std::string describe_kind(const Primitive& p, const char* adjective = "");
 
 }  // namespace strahl
