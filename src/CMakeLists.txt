@@ -1,93 +1,146 @@
-# Targets: strahl_core (geometry, scene, rendering; links neither OpenImageIO nor GLFW),
-# strahl_io (image files through OpenImageIO), and the strahl executable.
+# The layers of docs/architecture.md, bottom up, each a folder and a library that links only the
+# layers below it. A layer's files see only its own folder and those below it: each library's
+# include path is a folder of the build tree (layers/<name>/) holding links to exactly those
+# source folders, so an include of a higher layer ("render/..." from volume/) does not resolve
+# and the file does not compile. Every header of a layer is also compiled on its own path
+# (layers/<name>.headers.cpp), which catches a header no file of its own layer includes.
+# tools/check-layers (the test "layers") checks the same table from docs/architecture.md.
 
-add_library(strahl_core STATIC
-    accel/bvh.cpp
-    core/diag.cpp
-    core/file_output.cpp
-    core/memory_budget.cpp
-    core/quartic.cpp
-    core/parallel.cpp
-    core/worker_pool.cpp
-    core/zeroed_pages.cpp
-    explain/explanation.cpp
-    explain/piece_category.cpp
-    explain/pixel_ray.cpp
-    explain/probe.cpp
-    explain/ray_figure.cpp
-    explain/ray_path.cpp
-    geometry/box.cpp
-    geometry/cone.cpp
-    geometry/csg.cpp
-    geometry/cylinder.cpp
-    geometry/plane.cpp
-    geometry/polygon.cpp
-    geometry/shape.cpp
-    geometry/sphere.cpp
-    geometry/torus.cpp
-    geometry/transformed.cpp
-    geometry/triangle.cpp
-    geometry/triangle_mesh.cpp
-    mesh/face_builder.cpp
-    mesh/generate.cpp
-    mesh/mesh_analysis.cpp
-    mesh/obj_reader.cpp
-    mesh/off_reader.cpp
-    mesh/ply_reader.cpp
-    mesh/read_mesh.cpp
-    mesh/stl_reader.cpp
-    mesh/text_scanner.cpp
-    mesh/weld.cpp
-    mesh/write_mesh.cpp
-    scene/block_reader.cpp
-    scene/builder.cpp
-    scene/lexer.cpp
-    scene/load.cpp
-    scene/nff_reader.cpp
-    scene/parser.cpp
-    scene/scene.cpp
-    scene/schema.cpp
-    scene/mesh_import.cpp
-    scene/shape_reader.cpp
-    scene/suggest.cpp
-    render/aov.cpp
-    render/camera.cpp
-    render/intersect.cpp
-    render/optics.cpp
-    render/render.cpp
-    render/sampling.cpp
-    render/surface.cpp
-    render/whitted.cpp
-    volume/estimate.cpp
-    volume/exact_volume.cpp
-    volume/groups.cpp
-    volume/map_image.cpp
-    volume/measure.cpp
-    volume/segments.cpp
-    volume/solids.cpp
-    volume/thickness_map.cpp
-    volume/view.cpp
-)
-target_include_directories(strahl_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strahl_core PUBLIC glm::glm Threads::Threads
-    PRIVATE fmt::fmt tinyobjloader::tinyobjloader_double strahl_options)
+set(strahl_layers_dir ${PROJECT_BINARY_DIR}/layers)
+
+# strahl_layer_folder(NAME [BELOW layer...]): layers/NAME/, the links to the source folders that
+# NAME's files may include: its own, and everything the layers BELOW it see.
+function(strahl_layer_folder name)
+    cmake_parse_arguments(PARSE_ARGV 1 L "" "" "BELOW")
+    set(visible ${name})
+    foreach(below IN LISTS L_BELOW)
+        if(NOT DEFINED strahl_layer_sees_${below})
+            message(FATAL_ERROR "layer ${name} stands on ${below}, which is not defined below it")
+        endif()
+        list(APPEND visible ${strahl_layer_sees_${below}})
+    endforeach()
+    list(REMOVE_DUPLICATES visible)
+    set(strahl_layer_sees_${name} ${visible} PARENT_SCOPE)
+    set(dir ${strahl_layers_dir}/${name})
+    file(REMOVE_RECURSE ${dir})
+    file(MAKE_DIRECTORY ${dir})
+    foreach(folder IN LISTS visible)
+        file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder} ${dir}/${folder} SYMBOLIC)
+    endforeach()
+endfunction()
+
+# strahl_layer(NAME SOURCES file... [BELOW layer...] [PUBLIC_LINK target...] [PRIVATE_LINK ...])
+# Makes the static library strahl_NAME from NAME/'s files, compiled with layers/NAME/ as their
+# only path into src/, and linking only the libraries of the layers BELOW it.
+macro(strahl_layer name)
+    cmake_parse_arguments(L "" "" "SOURCES;BELOW;PUBLIC_LINK;PRIVATE_LINK" ${ARGN})
+    strahl_layer_folder(${name} BELOW ${L_BELOW})
+    strahl_layer_library(${name} SOURCES ${L_SOURCES} BELOW ${L_BELOW}
+        PUBLIC_LINK ${L_PUBLIC_LINK} PRIVATE_LINK ${L_PRIVATE_LINK})
+endmacro()
+
+function(strahl_layer_library name)
+    cmake_parse_arguments(PARSE_ARGV 1 L "" "" "SOURCES;BELOW;PUBLIC_LINK;PRIVATE_LINK")
+    set(dir ${strahl_layers_dir}/${name})
+    list(TRANSFORM L_SOURCES PREPEND ${name}/)
+    list(TRANSFORM L_BELOW PREPEND strahl_ OUTPUT_VARIABLE below_targets)
+    add_library(strahl_${name} STATIC ${L_SOURCES})
+    target_include_directories(strahl_${name} PRIVATE ${dir})
+    target_link_libraries(strahl_${name} PUBLIC ${below_targets} ${L_PUBLIC_LINK}
+        PRIVATE ${L_PRIVATE_LINK} strahl_options)
+    set_target_properties(strahl_${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+    file(GLOB headers RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+        ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.h)
+    set(text "// Every header of ${name}/, compiled with only the layers ${name} may see.\n")
+    foreach(header IN LISTS headers)
+        string(APPEND text "#include \"${header}\"\n")
+    endforeach()
+    file(CONFIGURE OUTPUT ${strahl_layers_dir}/${name}.headers.cpp CONTENT "${text}")
+    add_library(strahl_${name}_headers OBJECT ${strahl_layers_dir}/${name}.headers.cpp)
+    target_include_directories(strahl_${name}_headers PRIVATE ${dir})
+    target_link_libraries(strahl_${name}_headers PRIVATE ${below_targets} ${L_PUBLIC_LINK}
+        ${L_PRIVATE_LINK} strahl_options)
+endfunction()
+
+# Values, boxes, limits, diagnostics, threads, file output: the standard library, GLM and fmt.
+strahl_layer(core
+    SOURCES diag.cpp file_output.cpp memory_budget.cpp parallel.cpp quartic.cpp worker_pool.cpp
+        zeroed_pages.cpp
+    PUBLIC_LINK glm::glm Threads::Threads
+    PRIVATE_LINK fmt::fmt)
 target_compile_features(strahl_core PUBLIC cxx_std_20)
 
-# The output formats and the sRGB curve need no image library.
-add_library(strahl_image_formats STATIC io/image_formats.cpp)
-target_link_libraries(strahl_image_formats PUBLIC strahl_core PRIVATE strahl_options)
+# A bounding volume hierarchy over bare boxes and its SIMD walks: knows no shape.
+strahl_layer(accel SOURCES bvh_tree.cpp BELOW core)
 
-# Image files through OpenImageIO, linked directly (tests, tools) ...
-add_library(strahl_io STATIC io/image_io.cpp)
-target_link_libraries(strahl_io PUBLIC strahl_core strahl_image_formats
+# The shapes and their two questions, first_hit and crossings.
+strahl_layer(geometry
+    SOURCES box.cpp cone.cpp csg.cpp cylinder.cpp plane.cpp polygon.cpp shape.cpp sphere.cpp
+        torus.cpp transformed.cpp triangle.cpp triangle_mesh.cpp
+    BELOW accel
+    PRIVATE_LINK fmt::fmt)
+
+# Plain triangle meshes: the readers, welding, topology and the divergence volume.
+strahl_layer(mesh
+    SOURCES face_builder.cpp mesh_analysis.cpp obj_reader.cpp off_reader.cpp ply_reader.cpp
+        read_mesh.cpp stl_reader.cpp text_scanner.cpp weld.cpp
+    BELOW geometry
+    PRIVATE_LINK fmt::fmt tinyobjloader::tinyobjloader_double)
+
+# The plain Scene, its file formats and its camera's rays.
+strahl_layer(scene
+    SOURCES block_reader.cpp builder.cpp camera_rig.cpp lexer.cpp load.cpp mesh_import.cpp
+        nff_reader.cpp parser.cpp scene.cpp schema.cpp shape_reader.cpp suggest.cpp
+    BELOW mesh
+    PRIVATE_LINK fmt::fmt)
+
+# The intersection core: the scene's BVH and the queries over it (nearest hit, shadow
+# transmission, every crossing), the shading record of the winning hit, and the inside
+# segments of a line.
+strahl_layer(intersect
+    SOURCES pieces.cpp queries.cpp scene_bvh.cpp segments.cpp surface.cpp
+    BELOW scene)
+
+# Pictures: camera samples, the Whitted shader, tiles on threads, debug images.
+strahl_layer(render
+    SOURCES aov.cpp optics.cpp render.cpp sampling.cpp whitted.cpp
+    BELOW intersect
+    PRIVATE_LINK fmt::fmt)
+
+# Volumes from crossings: solids, lattices, views, estimates, thickness maps.
+strahl_layer(volume
+    SOURCES estimate.cpp exact_volume.cpp groups.cpp map_image.cpp measure.cpp solids.cpp
+        thickness_map.cpp view.cpp
+    BELOW intersect
+    PRIVATE_LINK fmt::fmt)
+
+# strahl ray: one ray's crossings, pieces and shading, as text and as a figure.
+strahl_layer(explain
+    SOURCES explanation.cpp piece_category.cpp pixel_ray.cpp probe.cpp ray_figure.cpp
+        ray_path.cpp
+    BELOW render
+    PRIVATE_LINK fmt::fmt)
+
+# Image files: the formats and the sRGB encoding (no image library), and the loader of the
+# module that writes them through OpenImageIO.
+strahl_layer(io
+    SOURCES image_formats.cpp image_module.cpp
+    BELOW core
+    PRIVATE_LINK ${CMAKE_DL_LIBS})
+
+# The files themselves through OpenImageIO, linked directly (tests, tools) ...
+add_library(strahl_image_files STATIC io/image_io.cpp)
+target_include_directories(strahl_image_files PRIVATE ${strahl_layers_dir}/io)
+target_link_libraries(strahl_image_files PUBLIC strahl_io
     PRIVATE OpenImageIO::OpenImageIO fmt::fmt strahl_options)
-set_target_properties(strahl_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
-set_target_properties(strahl_core strahl_image_formats PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(strahl_image_files PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ... or as a module the executable loads in the background (io/image_module.h), so loading
 # OpenImageIO's libraries does not hold up parsing and rendering.
 add_library(strahl_io_module MODULE io/image_module_entry.cpp)
-target_link_libraries(strahl_io_module PRIVATE strahl_io strahl_options)
+target_include_directories(strahl_io_module PRIVATE ${strahl_layers_dir}/io)
+target_link_libraries(strahl_io_module PRIVATE strahl_image_files strahl_options)
 set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX lib
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
 # Beside it, the libraries it loads, in the order the loader opens them (libstrahl-io.so.deps).
@@ -97,29 +150,38 @@ add_custom_command(TARGET strahl_io_module POST_BUILD
         -P ${CMAKE_CURRENT_SOURCE_DIR}/io/list_dependencies.cmake
     VERBATIM)
 
-add_executable(strahl
-    app/interrupt.cpp
-    app/main.cpp
-    app/progress.cpp
-    app/ray_command.cpp
-    app/render_command.cpp
-    app/view_command.cpp
-    app/volume_command.cpp
-    io/image_module.cpp
-    preview/camera_controls.cpp
-    preview/camera_statement.cpp
-    preview/passes.cpp
-    preview/progressive.cpp
-    preview/thickness_view.cpp
-    preview/viewer.cpp
-    preview/window_module.cpp
-)
-set_source_files_properties(app/interrupt.cpp app/main.cpp app/progress.cpp app/ray_command.cpp
-    app/render_command.cpp app/view_command.cpp app/volume_command.cpp
-    PROPERTIES COMPILE_OPTIONS "${strahl_front_end_options}")
-target_link_libraries(strahl PRIVATE strahl_core strahl_image_formats CLI11::CLI11 fmt::fmt
-    nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} strahl_options)
+# strahl view: the progressive render, the thickness view, camera controls, and the loader of
+# the window module.
+strahl_layer(preview
+    SOURCES camera_controls.cpp camera_statement.cpp passes.cpp progressive.cpp
+        thickness_view.cpp viewer.cpp window_module.cpp
+    BELOW explain volume io
+    PRIVATE_LINK fmt::fmt ${CMAKE_DL_LIBS})
+
+# The window of `strahl view` (GLFW, OpenGL), a module only that command loads
+# (preview/window_module.h), so no other command pays for loading them. It knows nothing of
+# strahl but its interface, preview/window_api.h.
+if(STRAHL_BUILD_PREVIEW)
+    add_library(strahl_preview_module MODULE preview/glfw_window.cpp)
+    target_include_directories(strahl_preview_module PRIVATE ${strahl_layers_dir}/preview)
+    target_link_libraries(strahl_preview_module PRIVATE glfw OpenGL::GL strahl_options)
+    set_target_properties(strahl_preview_module PROPERTIES OUTPUT_NAME strahl-preview PREFIX lib
+        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
+endif()
+
+# The command line: it sees every layer.
+set(app_sources app/interrupt.cpp app/main.cpp app/progress.cpp app/ray_command.cpp
+    app/render_command.cpp app/view_command.cpp app/volume_command.cpp)
+strahl_layer_folder(app BELOW preview)
+add_executable(strahl ${app_sources})
+target_include_directories(strahl PRIVATE ${strahl_layers_dir}/app)
+set_source_files_properties(${app_sources} PROPERTIES COMPILE_OPTIONS "${strahl_front_end_options}")
+target_link_libraries(strahl PRIVATE strahl_preview CLI11::CLI11 fmt::fmt
+    nlohmann_json::nlohmann_json strahl_options)
 add_dependencies(strahl strahl_io_module)
+if(STRAHL_BUILD_PREVIEW)
+    add_dependencies(strahl strahl_preview_module)
+endif()
 # Bind every symbol at start-up: while the image module loads, the dynamic loader holds its
 # lock, and a worker thread's first call through a lazily bound PLT entry (libm's pow, say)
 # would wait for the whole load.
@@ -127,14 +189,3 @@ target_link_options(strahl PRIVATE -Wl,-z,now)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
 set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-
-# The window of `strahl view` (GLFW, OpenGL), a module only that command loads
-# (preview/window_module.h), so no other command pays for loading them.
-if(STRAHL_BUILD_PREVIEW)
-    add_library(strahl_preview_module MODULE preview/glfw_window.cpp)
-    target_include_directories(strahl_preview_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_link_libraries(strahl_preview_module PRIVATE glfw OpenGL::GL strahl_options)
-    set_target_properties(strahl_preview_module PROPERTIES OUTPUT_NAME strahl-preview PREFIX lib
-        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
-    add_dependencies(strahl strahl_preview_module)
-endif()

@@ -4,11 +4,18 @@
 find_package(Catch2 2.13 REQUIRED)
 include(Catch)
 
+# Tests may include any layer: they see src/ whole.
 add_library(strahl_test_main OBJECT main.cpp)
+target_include_directories(strahl_test_main PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(strahl_test_main PUBLIC Catch2::Catch2)
 # Catch2's runner alone, no core code: at -O1 in every build (at -O3 it took a minute to
 # compile, the longest file of the release build, for a runner whose speed does not matter).
 target_compile_options(strahl_test_main PRIVATE -O1 ${strahl_front_end_options})
+
+# Meshes the tests make: generated solids of known volume, and mesh files' bytes.
+add_library(strahl_test_meshes STATIC generate_mesh.cpp encode_mesh.cpp)
+target_include_directories(strahl_test_meshes PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(strahl_test_meshes PUBLIC strahl_mesh PRIVATE fmt::fmt strahl_options)
 
 add_executable(strahl_tests
     test_aov.cpp
@@ -43,7 +50,8 @@ add_executable(strahl_tests
     test_volume.cpp
     test_volume_solids.cpp
 )
-target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)
+target_link_libraries(strahl_tests PRIVATE strahl_explain strahl_volume strahl_test_meshes
+    strahl_test_main strahl_options)
 target_compile_definitions(strahl_tests PRIVATE
     STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STRAHL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -57,7 +65,7 @@ add_executable(strahl_image_tests
     test_image_io.cpp
     test_spd_glass.cpp
 )
-target_link_libraries(strahl_image_tests PRIVATE strahl_core strahl_io OpenImageIO::OpenImageIO
+target_link_libraries(strahl_image_tests PRIVATE strahl_render strahl_image_files OpenImageIO::OpenImageIO
     strahl_test_main strahl_options)
 target_compile_definitions(strahl_image_tests PRIVATE STRAHL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 catch_discover_tests(strahl_image_tests TEST_PREFIX "image: ")
@@ -76,6 +84,11 @@ if(STRAHL_BUILD_PREVIEW)
     target_sources(strahl_cli_tests PRIVATE test_cli_view.cpp)
 endif()
 catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")
+
+# No include runs up the layers (docs/architecture.md's table, the build's include folders).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-layers
+    --build-layers ${PROJECT_BINARY_DIR}/layers)
 
 # The fuzz targets, each replaying its seeds (a libFuzzer build adds them from the top instead).
 if(NOT STRAHL_FUZZ)

@@ -13,12 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "accel/bvh.h"
 #include "accel/bvh_traversal.h"
+#include "generate_mesh.h"
 #include "geometry/shape.h"
-#include "mesh/generate.h"
+#include "intersect/pieces.h"
+#include "intersect/queries.h"
+#include "intersect/scene_bvh.h"
 #include "random_geometry.h"
-#include "render/intersect.h"
 #include "scene/load.h"
 #include "simd_limit.h"
 

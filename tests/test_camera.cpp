@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "render/camera.h"
+#include "scene/camera_rig.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;

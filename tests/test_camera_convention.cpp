@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <variant>
 
-#include "render/camera.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
+#include "scene/camera_rig.h"
 #include "scene/load.h"
 
 namespace fs = std::filesystem;

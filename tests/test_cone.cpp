@@ -11,8 +11,8 @@
 
 #include "core/numeric.h"  // offset_origin
 #include "geometry/shape.h"
-#include "render/intersect.h"
-#include "render/surface.h"
+#include "intersect/queries.h"
+#include "intersect/surface.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "core/diag.h"
-#include "mesh/generate.h"
+#include "encode_mesh.h"
+#include "generate_mesh.h"
 #include "mesh/mesh_analysis.h"
 #include "mesh/read_mesh.h"
 #include "mesh/weld.h"
-#include "mesh/write_mesh.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;

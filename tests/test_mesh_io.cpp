@@ -20,12 +20,12 @@
 #include <vector>
 
 #include "core/diag.h"
+#include "encode_mesh.h"
+#include "generate_mesh.h"
 #include "golden_diagnostics.h"
-#include "mesh/generate.h"
 #include "mesh/mesh_analysis.h"
 #include "mesh/read_mesh.h"
 #include "mesh/stl_reader.h"
-#include "mesh/write_mesh.h"
 
 using namespace strahl;
 namespace fs = std::filesystem;

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/limits.h"
 #include "render/sampling.h"
-#include "scene/limits.h"
 
 using namespace strahl;
 using Catch::Matchers::WithinAbs;

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "accel/bvh.h"
-#include "render/intersect.h"
-#include "render/surface.h"
+#include "intersect/queries.h"
+#include "intersect/scene_bvh.h"
+#include "intersect/surface.h"
 #include "render/whitted.h"
 #include "scene_building.h"
 

@@ -9,17 +9,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "accel/bvh.h"
 #include "core/diag.h"
-#include "mesh/generate.h"
+#include "encode_mesh.h"
+#include "generate_mesh.h"
+#include "intersect/queries.h"
+#include "intersect/scene_bvh.h"
+#include "intersect/segments.h"
+#include "intersect/surface.h"
 #include "mesh/mesh_analysis.h"
-#include "mesh/write_mesh.h"
-#include "render/intersect.h"
-#include "render/surface.h"
 #include "scene/load.h"
 #include "volume/estimate.h"
 #include "volume/measure.h"
-#include "volume/segments.h"
 
 using namespace strahl;
 

@@ -11,11 +11,11 @@
 #include <string>
 
 #include "core/diag.h"
-#include "mesh/generate.h"
-#include "mesh/write_mesh.h"
+#include "encode_mesh.h"
+#include "generate_mesh.h"
+#include "intersect/segments.h"
 #include "scene/load.h"
 #include "volume/measure.h"
-#include "volume/segments.h"
 
 using namespace strahl;
 

@@ -1,5 +1,5 @@
 // Walking the BVH along a ray: the slab test and the ordered, stack-based traversal that the
-// scene-level queries (render/intersect.cpp) build on.
+// scene-level queries (intersect/queries.cpp) build on.
 #pragma once
 
 #include <algorithm>

@@ -1,13 +1,13 @@
 // A bounding volume hierarchy over boxes, built with the surface area heuristic, flattened
 // and packed in pairs of children for traversal (accel/bvh_traversal.h). The scene's BVH
-// (accel/bvh.h) and each triangle mesh (geometry/triangle_mesh.h) are one of these.
+// (intersect/scene_bvh.h) and each triangle mesh (geometry/triangle_mesh.h) are one of these.
 #pragma once
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "geometry/bounds.h"
+#include "core/bounds.h"
 
 namespace strahl {
 
@@ -61,7 +61,7 @@ struct BvhTree {
     /// was called (the scene's tree: mesh trees serve packets of lines, which walk the pairs).
     std::vector<BvhOct> octs;
     /// oct_spheres[i] belongs to octs[i]; empty unless some oct has sphere lanes (the scene's
-    /// tree fills them, accel/bvh.h).
+    /// tree fills them, intersect/scene_bvh.h).
     std::vector<OctSpheres> oct_spheres;
     std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
     std::vector<std::int32_t> unbounded;  ///< primitives outside the tree

@@ -10,15 +10,15 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "accel/bvh.h"
 #include "app/commands.h"
 #include "app/flag_checks.h"
 #include "core/diag.h"
 #include "core/file_extension.h"
 #include "core/file_output.h"
+#include "core/limits.h"
 #include "explain/explanation.h"
 #include "explain/ray_figure.h"
-#include "scene/limits.h"
+#include "intersect/scene_bvh.h"
 #include "scene/load.h"
 
 namespace strahl {

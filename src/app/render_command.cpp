@@ -11,6 +11,7 @@
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "core/diag.h"
+#include "core/limits.h"
 #include "core/memory_budget.h"
 #include "core/parallel.h"
 #include "core/worker_pool.h"
@@ -18,7 +19,6 @@
 #include "io/image_module.h"
 #include "render/aov.h"
 #include "render/render.h"
-#include "scene/limits.h"
 #include "scene/load.h"
 
 namespace strahl {

@@ -4,9 +4,9 @@
 
 #include "app/commands.h"
 #include "app/flag_checks.h"
+#include "core/limits.h"
 #include "io/image_formats.h"
 #include "preview/viewer.h"
-#include "scene/limits.h"
 
 namespace strahl {
 

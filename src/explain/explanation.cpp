@@ -9,7 +9,7 @@
 #include "core/srgb.h"
 #include "explain/number_text.h"
 #include "geometry/shape.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
 #include "render/sampling.h"
 #include "render/whitted.h"
 

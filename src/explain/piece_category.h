@@ -1,6 +1,6 @@
 // What a piece of one explained ray is, in the coursework's lettered categories where the sheet
 // has one and in plain words where it has none (a ray that starts inside, a surface that does
-// not close). Letters a to f are also the volume report's six categories (volume/segments.h),
+// not close). Letters a to f are also the volume report's six categories (intersect/segments.h),
 // by the same names.
 #pragma once
 

@@ -4,8 +4,8 @@
 #include <fmt/core.h>
 
 #include "core/diag.h"
-#include "render/camera.h"
 #include "render/sampling.h"
+#include "scene/camera_rig.h"
 
 namespace strahl {
 

@@ -1,5 +1,5 @@
 // The camera ray through one pixel, exactly as the renderer makes it: the pixel's samples at the
-// render's positions (render/sampling.h) through the scene's camera (render/camera.h), or the
+// render's positions (render/sampling.h) through the scene's camera (scene/camera_rig.h), or the
 // pixel's centre, where the AOVs look. Pixels count from 0, x to the right and y down from the
 // top-left corner, as in --region; samples count from 0 in the pattern's order.
 #pragma once

@@ -11,7 +11,7 @@
 
 #include "explain/explanation.h"
 #include "explain/number_text.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
 
 namespace strahl {
 

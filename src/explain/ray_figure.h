@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "accel/bvh.h"
 #include "explain/ray_path.h"
+#include "intersect/scene_bvh.h"
 #include "scene/scene.h"
 
 namespace strahl {

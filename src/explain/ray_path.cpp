@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/intersect.h"
-#include "render/surface.h"
+#include "intersect/queries.h"
+#include "intersect/surface.h"
 
 namespace strahl {
 

@@ -7,13 +7,13 @@
 #include <optional>
 #include <vector>
 
-#include "accel/bvh.h"
 #include "core/ray.h"
 #include "explain/piece_category.h"
 #include "explain/probe.h"
 #include "geometry/crossing.h"
+#include "intersect/scene_bvh.h"
+#include "intersect/segments.h"
 #include "scene/scene.h"
-#include "volume/segments.h"
 
 namespace strahl {
 
@@ -56,7 +56,7 @@ struct RayPath {
 /// too), with the inside decided by `rule`.
 RayPath trace_ray_path(const Scene& scene, const Bvh& bvh, const Ray& ray, InsideRule rule);
 
-/// The pieces of the half-line t >= 0 from the line's inside segments (volume/segments.h) and
+/// The pieces of the half-line t >= 0 from the line's inside segments (intersect/segments.h) and
 /// its crossings at t >= 0 (for the touches and whether anything is crossed at all).
 std::vector<RayPiece> ray_pieces(const LineSegments& line, const CrossingList& ahead, double speed);
 

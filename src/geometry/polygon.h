@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
+#include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
-#include "geometry/bounds.h"
 #include "geometry/crossing.h"
 
 namespace strahl {

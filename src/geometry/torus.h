@@ -4,9 +4,9 @@
 
 #include <optional>
 
+#include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
-#include "geometry/bounds.h"
 #include "geometry/crossing.h"
 
 namespace strahl {

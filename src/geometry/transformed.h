@@ -8,9 +8,9 @@
 #include <optional>
 
 #include "core/affine.h"
+#include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
-#include "geometry/bounds.h"
 #include "geometry/crossing.h"
 #include "geometry/shape_fwd.h"
 

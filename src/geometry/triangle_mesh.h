@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "accel/bvh_tree.h"
+#include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
-#include "geometry/bounds.h"
 #include "geometry/crossing.h"
 #include "geometry/triangle.h"
 

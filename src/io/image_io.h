@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "core/image.h"
 #include "io/image_formats.h"
-#include "render/image.h"
 
 namespace strahl {
 

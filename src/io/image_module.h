@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "render/image.h"
+#include "core/image.h"
 
 namespace strahl {
 

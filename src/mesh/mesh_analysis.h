@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "geometry/bounds.h"
+#include "core/bounds.h"
 #include "mesh/mesh.h"
 
 namespace strahl {

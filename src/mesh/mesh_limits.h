@@ -1,12 +1,12 @@
 // The largest meshes strahl reads, checked before anything is allocated: a header that claims
 // four billion triangles is refused, not believed. Coordinates share the scene's bound,
-// limits::kMaxCoordinate (scene/limits.h).
+// limits::kMaxCoordinate (core/limits.h).
 #pragma once
 
 #include <cmath>
 #include <cstdint>
 
-#include "scene/limits.h"
+#include "core/limits.h"
 
 namespace strahl::limits {
 

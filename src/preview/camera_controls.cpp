@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "render/camera.h"
+#include "scene/camera_rig.h"
 
 namespace strahl {
 

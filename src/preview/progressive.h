@@ -14,7 +14,7 @@
 #include <string>
 #include <thread>
 
-#include "render/image.h"
+#include "core/image.h"
 #include "render/ray_counts.h"
 #include "scene/scene.h"
 

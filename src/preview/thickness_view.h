@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "accel/bvh.h"
-#include "render/image.h"
+#include "core/image.h"
+#include "intersect/scene_bvh.h"
 #include "scene/scene.h"
 
 namespace strahl {

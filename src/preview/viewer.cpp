@@ -12,10 +12,10 @@
 #include <optional>
 #include <vector>
 
-#include "accel/bvh.h"
 #include "core/diag.h"
 #include "core/memory_budget.h"
 #include "explain/explanation.h"
+#include "intersect/scene_bvh.h"
 #include "io/image_formats.h"
 #include "io/image_module.h"
 #include "preview/camera_controls.h"

@@ -8,9 +8,9 @@
 
 #include "core/parallel.h"
 #include "core/srgb.h"
-#include "render/camera.h"
-#include "render/intersect.h"
-#include "render/surface.h"
+#include "intersect/queries.h"
+#include "intersect/surface.h"
+#include "scene/camera_rig.h"
 
 namespace strahl {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string_view>
 
-#include "render/image.h"
+#include "core/image.h"
 #include "render/render.h"
 #include "scene/scene.h"
 

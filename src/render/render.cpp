@@ -8,10 +8,10 @@
 
 #include "core/parallel.h"
 #include "core/worker_pool.h"
-#include "render/camera.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
 #include "render/sampling.h"
 #include "render/whitted.h"
+#include "scene/camera_rig.h"
 
 namespace strahl {
 

@@ -6,7 +6,7 @@
 #include <atomic>
 #include <functional>
 
-#include "render/image.h"
+#include "core/image.h"
 #include "render/ray_counts.h"
 #include "scene/scene.h"
 

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "core/numeric.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
+#include "intersect/surface.h"
 #include "render/optics.h"
-#include "render/surface.h"
 
 namespace strahl {
 

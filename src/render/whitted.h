@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "accel/bvh.h"
 #include "core/ray.h"
+#include "intersect/scene_bvh.h"
 #include "render/ray_counts.h"
 #include "render/shading_record.h"
 #include "scene/scene.h"
@@ -37,11 +37,11 @@ struct TraceContext {
 /// optional cutoff.
 /// With `record`, everything the shader does for this ray and its descendants is written into
 /// it (see render/shading_record.h). `leaving`: the primitive the ray leaves, if it cannot meet
-/// it again (closest_hit in render/intersect.h), else -1.
+/// it again (closest_hit in intersect/queries.h), else -1.
 Color trace(const TraceContext& ctx, const Ray& ray, int depth, double weight,
             ShadingRecord* record = nullptr, std::int32_t leaving = -1);
 
-/// trace(ctx, rays[r], depth, weights[r]) for `count` (at most kRayPacket, render/intersect.h)
+/// trace(ctx, rays[r], depth, weights[r]) for `count` (at most kRayPacket, intersect/queries.h)
 /// rays, into out[r], with the same colours: for neighbouring camera rays, whose nearest hits,
 /// and then whose shadow rays toward each light, walk the BVH as packets.
 void trace_rays(const TraceContext& ctx, const Ray* rays, int count, int depth,

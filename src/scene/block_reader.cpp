@@ -6,7 +6,7 @@
 #include <charconv>
 #include <cmath>
 
-#include "scene/limits.h"
+#include "core/limits.h"
 #include "scene/suggest.h"
 
 namespace strahl {

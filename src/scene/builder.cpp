@@ -7,10 +7,10 @@
 #include <map>
 #include <optional>
 
+#include "core/limits.h"
 #include "core/numeric.h"
 #include "mesh/read_mesh.h"
 #include "scene/block_reader.h"
-#include "scene/limits.h"
 #include "scene/mesh_import.h"
 #include "scene/schema.h"
 #include "scene/shape_reader.h"

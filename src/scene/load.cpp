@@ -11,8 +11,8 @@
 #include <system_error>
 
 #include "core/file_extension.h"
+#include "core/limits.h"
 #include "scene/builder.h"
-#include "scene/limits.h"
 #include "scene/mesh_import.h"
 #include "scene/nff_reader.h"
 #include "scene/parser.h"

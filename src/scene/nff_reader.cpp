@@ -8,12 +8,12 @@
 #include <cmath>
 #include <optional>
 
+#include "core/limits.h"
 #include "core/numeric.h"
 #include "geometry/cone.h"
 #include "geometry/polygon.h"
 #include "geometry/triangle.h"
 #include "scene/lexer.h"
-#include "scene/limits.h"
 #include "scene/suggest.h"
 
 namespace strahl {

@@ -10,7 +10,7 @@
 #include "core/cancel.h"
 #include "core/diag.h"
 #include "core/parallel.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
 #include "volume/solids.h"
 
 namespace strahl {

@@ -9,9 +9,9 @@
 #include <functional>
 #include <vector>
 
-#include "accel/bvh.h"
+#include "intersect/scene_bvh.h"
+#include "intersect/segments.h"
 #include "scene/scene.h"
-#include "volume/segments.h"
 #include "volume/view.h"
 
 namespace strahl {

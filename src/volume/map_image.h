@@ -2,7 +2,7 @@
 // scale bar with labelled ticks, ready for any image format strahl writes.
 #pragma once
 
-#include "render/image.h"
+#include "core/image.h"
 #include "volume/thickness_map.h"
 
 namespace strahl {

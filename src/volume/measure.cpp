@@ -10,9 +10,9 @@
 #include <cmath>
 #include <limits>
 
-#include "accel/bvh.h"
 #include "core/diag.h"
 #include "core/parallel.h"
+#include "intersect/scene_bvh.h"
 #include "mesh/mesh_analysis.h"
 #include "volume/exact_volume.h"
 #include "volume/groups.h"

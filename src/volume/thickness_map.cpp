@@ -6,7 +6,7 @@
 
 #include "core/cancel.h"
 #include "core/parallel.h"
-#include "render/intersect.h"
+#include "intersect/queries.h"
 
 namespace strahl {
 

@@ -7,7 +7,7 @@
 #include <optional>
 #include <utility>
 
-#include "render/camera.h"
+#include "scene/camera_rig.h"
 
 namespace strahl {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/bounds.h"
 #include "core/math.h"
-#include "geometry/bounds.h"
 #include "scene/scene.h"
 
 namespace strahl {

@@ -11,6 +11,7 @@ if(STRAHL_FUZZ)
 else()
     add_library(strahl_fuzz_replay OBJECT replay_main.cpp)
     target_link_libraries(strahl_fuzz_replay PRIVATE strahl_core strahl_options)
+    target_include_directories(strahl_fuzz_replay PRIVATE ${PROJECT_SOURCE_DIR}/src)
     set(fuzz_output_dir ${CMAKE_CURRENT_BINARY_DIR})
     # Includes named by a seed resolve against the working folder, kept empty as tools/fuzz
     # keeps it, so every seed is read as the fuzzer reads it.
@@ -20,7 +21,8 @@ endif()
 
 function(strahl_add_fuzzer name source extension)
     add_executable(${name} ${source})
-    target_link_libraries(${name} PRIVATE strahl_core strahl_options)
+    target_link_libraries(${name} PRIVATE strahl_scene strahl_options)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${fuzz_output_dir})
     add_dependencies(strahl_fuzz ${name})
     if(STRAHL_FUZZ)

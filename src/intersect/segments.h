@@ -71,7 +71,7 @@ struct LineSegments {
     bool open_end = false;
 };
 
-/// `sorted`: every crossing along the line, in increasing t (render/intersect.h's
+/// `sorted`: every crossing along the line, in increasing t (intersect/queries.h's
 /// all_crossings). `surface_prim[i]` is true for primitives that are bare surfaces (triangles,
 /// polygons): their crossings of one kind at one distance count once, since a line through an
 /// edge shared by two triangles is reported by both. Touches never change the inside.

@@ -1,5 +1,5 @@
 // Crossings to inside segments, and the segment categories.
-#include "volume/segments.h"
+#include "intersect/segments.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // The scene-level queries, over the BVH or as loops over the primitives.
-#include "render/intersect.h"
+#include "intersect/queries.h"
 
 #include <algorithm>
 #include <bit>
@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "accel/bvh_traversal.h"
+#include "intersect/pieces.h"
 
 namespace strahl {
 
@@ -43,7 +44,7 @@ struct CandidateVisitor : LeafVisitor<Fn> {
 /// Calls `fn(index, shape, slot)` for every primitive that may meet the ray within `range`:
 /// those in the BVH leaves the ray reaches, then the unbounded ones; with no BVH, every
 /// primitive. `slot` is where in the BVH's order the primitive came from (-1: not from its
-/// tree), for in_piece: a primitive in pieces comes once per piece the ray reaches. With
+/// tree), for keep_own: a primitive in pieces comes once per piece the ray reaches. With
 /// `on_sphere`, a sphere the walk tested itself comes to `on_sphere(index, shape, t)` instead,
 /// only when the ray hits it, nearest at t inside `range` (as first_hit would say). Both return
 /// false to stop. Primitive `leaving` (closest_hit's, -1: none) comes to neither.
@@ -82,22 +83,6 @@ void for_candidates(const Scene& scene, const Bvh* bvh, const Ray& ray, const Ra
     if (!go_on) return;
     for (std::int32_t i : bvh->unbounded)
         if (!fn(i, prims[static_cast<size_t>(i)].shape, -1)) return;
-}
-
-/// Whether the crossing at t of the primitive from `slot` (for_candidates) is that slot's to
-/// report: each crossing of a primitive in pieces belongs to one piece.
-bool slot_owns(const Bvh* bvh, std::int32_t slot, const Ray& ray, double t) {
-    return !bvh || slot < 0 || in_piece(*bvh, static_cast<size_t>(slot), ray, t);
-}
-
-/// Drops the crossings from `first` on that are not the slot's own (slot_owns).
-void keep_own(const Bvh* bvh, std::int32_t slot, const Ray& line, CrossingList& out, size_t first) {
-    if (!bvh || slot < 0 || bvh->pieces.empty() ||
-        bvh->pieces[static_cast<size_t>(slot)].count == 1)
-        return;
-    out.erase(std::remove_if(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
-                             [&](const Crossing& c) { return !slot_owns(bvh, slot, line, c.t); }),
-              out.end());
 }
 
 }  // namespace

@@ -6,10 +6,10 @@
 
 #include <optional>
 
-#include "accel/bvh.h"
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "intersect/scene_bvh.h"
 #include "scene/scene.h"
 
 namespace strahl {
@@ -17,7 +17,7 @@ namespace strahl {
 /// The nearest hit with t strictly inside `range`. `bvh` may be null (plain loop). `leaving`
 /// names a primitive the ray leaves and cannot meet again (-1: none), which is not tested:
 /// the shader passes it for rays leaving a flat surface or the outside of a convex solid
-/// (left_behind in render/surface.h), where the test would only find nothing.
+/// (left_behind in intersect/surface.h), where the test would only find nothing.
 std::optional<Hit> closest_hit(const Scene& scene, const Bvh* bvh, const Ray& ray, Range range,
                                std::int32_t leaving = -1);
 

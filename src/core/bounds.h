@@ -42,4 +42,11 @@ struct Bounds {
     static Bounds infinite() { return {Vec3{-kInfinity}, Vec3{kInfinity}}; }
 };
 
+/// The box's surface area (0 for an empty box): what the surface area heuristic weighs.
+inline double surface_area(const Bounds& b) {
+    if (b.empty()) return 0.0;
+    Vec3 e = b.extent();
+    return 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
+}
+
 }  // namespace strahl

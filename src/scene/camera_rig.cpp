@@ -1,5 +1,5 @@
 // Building the camera frame and generating primary rays.
-#include "render/camera.h"
+#include "scene/camera_rig.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Turning a Hit into a SurfacePoint.
-#include "render/surface.h"
+#include "intersect/surface.h"
 
 namespace strahl {
 

@@ -1,6 +1,6 @@
-// The mesh writers. Text formats print the shortest decimal that reads back exactly, so a
-// written and re-read mesh has the very same doubles.
-#include "mesh/write_mesh.h"
+// The mesh encoders the tests write their meshes with. Text formats print the shortest decimal that
+// reads back exactly, so a written and re-read mesh has the very same doubles.
+#include "encode_mesh.h"
 
 #include <fmt/format.h>
 
@@ -146,18 +146,6 @@ std::string encode_obj(const Mesh& mesh) {
 
 void write_stl_binary(const Mesh& mesh, const std::string& path) {
     write_file_atomically(path, encode_stl_binary(mesh));
-}
-void write_stl_ascii(const Mesh& mesh, const std::string& path) {
-    write_file_atomically(path, encode_stl_ascii(mesh));
-}
-void write_ply(const Mesh& mesh, const std::string& path, PlyEncoding encoding) {
-    write_file_atomically(path, encode_ply(mesh, encoding));
-}
-void write_off(const Mesh& mesh, const std::string& path) {
-    write_file_atomically(path, encode_off(mesh));
-}
-void write_obj(const Mesh& mesh, const std::string& path) {
-    write_file_atomically(path, encode_obj(mesh));
 }
 
 }  // namespace strahl

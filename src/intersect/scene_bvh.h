@@ -1,4 +1,4 @@
-// The scene's bounding volume hierarchy: the tree (accel/bvh_tree.h) over the bounded
+// The scene's bounding volume hierarchy: the generic tree (accel/bvh_tree.h) over the bounded
 // primitives, with their shapes copied in leaf order and the spheres of one-sphere leaves
 // beside their octs (BvhTree::oct_spheres). Unbounded primitives (planes, infinite cylinders)
 // stay outside it and are tested on every ray.
@@ -12,7 +12,8 @@
 namespace strahl {
 
 /// Which piece of its primitive a slot of the tree holds: a long, tilted cylinder goes in as a
-/// few pieces along its axis, each with a box of its own, far tighter than the whole one's.
+/// few pieces along its axis, each with a box of its own, far tighter than the whole one's
+/// (intersect/pieces.h makes them and undoes them).
 struct BvhPiece {
     std::uint8_t index = 0;
     std::uint8_t count = 1;  ///< 1: the whole primitive
@@ -22,17 +23,9 @@ struct Bvh : BvhTree {
     std::vector<Shape> shapes;  ///< the shapes in leaf order (as `order`), contiguous for speed
     /// pieces[k] for slot k; empty when no primitive is in pieces. A query meets a piece's
     /// primitive whole (so a nearest hit may come from another piece's box, and the same hit
-    /// twice), and a query that counts crossings keeps only the piece's own (in_piece).
+    /// twice), and a query that counts crossings keeps only the piece's own (keep_own).
     std::vector<BvhPiece> pieces;
 };
-
-/// The boxes the tree holds for a primitive: one, or a box for each piece (BvhPiece).
-std::vector<Bounds> piece_boxes(const Shape& shape);
-
-/// Whether the point at t along `ray` belongs to the piece of slot k: every point of the
-/// primitive belongs to exactly one of its pieces (by its height along a cylinder's axis,
-/// computed alike for every piece), and every point of a whole primitive to it.
-bool in_piece(const Bvh& bvh, size_t k, const Ray& ray, double t);
 
 /// Builds the hierarchy over the scene's primitives; BvhTree::order indexes Scene::primitives.
 /// Its build_seconds include the meshes' own trees, built when they were loaded.

@@ -1,5 +1,5 @@
 // The test mesh generators. Bad parameters are InputErrors, as a scene's would be.
-#include "mesh/generate.h"
+#include "generate_mesh.h"
 
 #include <fmt/format.h>
 

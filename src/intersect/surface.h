@@ -23,7 +23,7 @@ struct SurfacePoint {
 SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit);
 
 /// The primitive that rays leaving `sp` on its facing side (shadow and reflected rays) cannot
-/// meet again, for the shader's queries to skip (closest_hit in render/intersect.h), or -1: a
+/// meet again, for the shader's queries to skip (closest_hit in intersect/queries.h), or -1: a
 /// flat surface, whichever its side, or the outside of a convex solid. Its test would find
 /// nothing, the rays starting off the surface (offset_origin in core/numeric.h). On SPD rings a
 /// sixth of the cylinder tests were such, each a costly one: the ray starts within the radius,

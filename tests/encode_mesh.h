@@ -1,5 +1,5 @@
-// Mesh files written by strahl's tests and tools: STL (binary and ASCII), PLY, OFF and OBJ.
-// Each format has an encoder (the file's bytes, for tests that stay in memory) and a writer.
+// Mesh files the tests make: STL (binary and ASCII), PLY, OFF and OBJ, each as the file's
+// bytes (for tests that stay in memory), and binary STL written to a file.
 #pragma once
 
 #include <string>
@@ -22,12 +22,8 @@ std::string encode_off(const Mesh& mesh);
 /// OBJ, 1-based indices, "f a//a ..." with normals.
 std::string encode_obj(const Mesh& mesh);
 
-/// Writes the encoding to `path` (core/file_output.h: the old file stays if the write fails);
-/// throws RuntimeFailure if the file cannot be written.
+/// Writes encode_stl_binary(mesh) to `path` (core/file_output.h: the old file stays if the write
+/// fails); throws RuntimeFailure if the file cannot be written.
 void write_stl_binary(const Mesh& mesh, const std::string& path);
-void write_stl_ascii(const Mesh& mesh, const std::string& path);
-void write_ply(const Mesh& mesh, const std::string& path, PlyEncoding encoding);
-void write_off(const Mesh& mesh, const std::string& path);
-void write_obj(const Mesh& mesh, const std::string& path);
 
 }  // namespace strahl

@@ -1,5 +1,6 @@
-// Building BVHs: binned surface area heuristic, flattened depth first, packed in pairs.
-#include "accel/bvh.h"
+// Building a BVH over boxes: binned surface area heuristic, flattened depth first, packed in
+// pairs and collapsed to octs.
+#include "accel/bvh_tree.h"
 
 #include <algorithm>
 #include <array>
@@ -11,15 +12,6 @@ namespace {
 
 constexpr int kBins = 16;
 
-/// A finite cylinder goes into the tree in one piece per this many radii of its length (at
-/// most kMaxPieces), if their boxes have less than kPieceAreaGain of the whole box's area:
-/// SPD rings' tilted cylinders, 15 radii long, in two pieces render 7 % faster (three or four
-/// were no better).
-constexpr double kCylinderPieceLength = 6.0;
-constexpr int kMaxPieces = 4;
-constexpr double kPieceAreaGain = 0.75;
-/// Neighbouring pieces' boxes overlap by this fraction of the cylinder's height.
-constexpr double kPieceOverlapRel = 1e-6;
 /// Below this depth the SAH decides; deeper, splits are at the median, which bounds the depth
 /// (and the traversal stack) for any input.
 constexpr int kMaxSahDepth = 48;
@@ -29,12 +21,6 @@ struct Item {
     Vec3 centroid;
     std::int32_t index;
 };
-
-double surface_area(const Bounds& b) {
-    if (b.empty()) return 0.0;
-    Vec3 e = b.extent();
-    return 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x);
-}
 
 struct Builder {
     std::vector<Item>& items;
@@ -245,113 +231,6 @@ BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost) {
     }
     bvh.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return bvh;
-}
-
-namespace {
-
-/// Marks the octs' children that are leaves of one sphere and copies the spheres beside them.
-void fill_sphere_lanes(Bvh& bvh) {
-    std::vector<OctSpheres> spheres(bvh.octs.size());
-    bool any = false;
-    for (size_t i = 0; i < bvh.octs.size(); ++i) {
-        BvhOct& q = bvh.octs[i];
-        OctSpheres& s = spheres[i];
-        for (int c = 0; c < q.slots; ++c) {
-            if (q.count[c] != 1) continue;
-            const auto* sphere = std::get_if<Sphere>(&bvh.shapes[static_cast<size_t>(q.index[c])]);
-            if (!sphere) continue;
-            for (int a = 0; a < 3; ++a) s.center[a][c] = sphere->center[a];
-            s.radius[c] = sphere->radius;
-            q.sphere_lanes = static_cast<std::uint8_t>(q.sphere_lanes | 1u << c);
-            any = true;
-        }
-    }
-    if (any) bvh.oct_spheres = std::move(spheres);
-}
-
-/// Where along a cylinder of height `height` piece k of n starts (k = n: where the last ends).
-double piece_start(double height, int k, int n) {
-    return height * k / n;
-}
-
-/// Into how many pieces a finite cylinder goes: one per six radii of length, at most four,
-/// and only if the pieces' boxes have much less area than the whole box (a cylinder along a
-/// world axis is tight already).
-int cylinder_pieces(const Cylinder& c) {
-    if (c.kind == CylinderKind::infinite) return 1;
-    const int n =
-        std::clamp(static_cast<int>(c.height / (kCylinderPieceLength * c.radius)), 1, kMaxPieces);
-    if (n == 1) return 1;
-    double whole = surface_area(bounds(c)), split = 0.0;
-    for (int k = 0; k < n; ++k)
-        split += surface_area(
-            bounds_between(c, piece_start(c.height, k, n), piece_start(c.height, k + 1, n)));
-    return split < kPieceAreaGain * whole ? n : 1;
-}
-
-}  // namespace
-
-std::vector<Bounds> piece_boxes(const Shape& shape) {
-    const auto* c = std::get_if<Cylinder>(&shape);
-    const int n = c ? cylinder_pieces(*c) : 1;
-    if (n == 1) return {bounds(shape)};
-    // Neighbouring pieces overlap a little, so that rounding in where a piece ends can lose
-    // no point of the surface.
-    const double overlap = kPieceOverlapRel * c->height;
-    std::vector<Bounds> boxes;
-    for (int k = 0; k < n; ++k)
-        boxes.push_back(
-            bounds_between(*c, std::max(0.0, piece_start(c->height, k, n) - overlap),
-                           std::min(c->height, piece_start(c->height, k + 1, n) + overlap)));
-    return boxes;
-}
-
-bool in_piece(const Bvh& bvh, size_t k, const Ray& ray, double t) {
-    if (bvh.pieces.empty() || bvh.pieces[k].count == 1) return true;
-    const auto& c = std::get<Cylinder>(bvh.shapes[k]);
-    const BvhPiece piece = bvh.pieces[k];
-    const double h = glm::dot(ray.origin + t * ray.dir - c.base, c.axis);
-    // The first and last pieces reach past the ends, so that every height has its piece.
-    const int index = piece.index, count = piece.count;
-    const double lo = index == 0 ? -kInfinity : piece_start(c.height, index, count);
-    const double hi = index + 1 == count ? kInfinity : piece_start(c.height, index + 1, count);
-    return lo <= h && h < hi;
-}
-
-Bvh build_bvh(const std::vector<Primitive>& primitives) {
-    auto start = std::chrono::steady_clock::now();
-    std::vector<Bounds> boxes;
-    std::vector<std::int32_t> prim_of;  // the primitive of each box
-    std::vector<BvhPiece> piece_of;
-    boxes.reserve(primitives.size());
-    bool any_pieces = false;
-    for (size_t i = 0; i < primitives.size(); ++i) {
-        const std::vector<Bounds> pieces = piece_boxes(primitives[i].shape);
-        for (size_t k = 0; k < pieces.size(); ++k) {
-            boxes.push_back(pieces[k]);
-            prim_of.push_back(static_cast<std::int32_t>(i));
-            piece_of.push_back(
-                {static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(pieces.size())});
-        }
-        any_pieces = any_pieces || pieces.size() > 1;
-    }
-    Bvh bvh;
-    static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes), kSceneTraversalCost);
-    if (any_pieces)
-        for (std::int32_t box : bvh.order) bvh.pieces.push_back(piece_of[static_cast<size_t>(box)]);
-    for (std::int32_t& box : bvh.order) box = prim_of[static_cast<size_t>(box)];
-    for (std::int32_t& box : bvh.unbounded) box = prim_of[static_cast<size_t>(box)];
-    collapse_to_octs(bvh);
-    bvh.shapes.reserve(bvh.order.size());
-    for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
-    fill_sphere_lanes(bvh);
-    bvh.build_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // A mesh's own tree is built when the mesh is loaded; it is part of the build all the same.
-    for (const Primitive& p : primitives)
-        if (const auto* mesh = std::get_if<TriangleMesh>(&p.shape))
-            bvh.build_seconds += mesh->geometry->bvh.build_seconds;
     return bvh;
 }
 
