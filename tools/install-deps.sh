@@ -11,11 +11,11 @@ packages=(
     libtinyobjloader-dev libglfw3-dev libgl-dev
     # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), script (a terminal for
     # the progress-bar test), a virtual display, xdotool (clicks in strahl view), xmllint (the
-    # SVG figure is well-formed XML)
+    # SVG figure is well-formed XML), python3 (tools/make-abgabe --check)
     catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool
-    libxml2-utils
+    libxml2-utils python3
     # tools/: benchmarks and plots, the reference renderer, fuzzing
-    libbenchmark-dev povray python3 python3-matplotlib time clang libclang-rt-14-dev
+    libbenchmark-dev povray python3-matplotlib time clang libclang-rt-14-dev
 )
 
 missing=()
