@@ -41,6 +41,7 @@ add_executable(strahl_tests
     test_triangle.cpp
     test_sphere.cpp
     test_volume.cpp
+    test_volume_battery.cpp
     test_volume_solids.cpp
 )
 target_link_libraries(strahl_tests PRIVATE strahl_core strahl_test_main strahl_options)

@@ -214,3 +214,83 @@ cylinder { base 2 0 0  top 2 1 0  radius 0.5  open }
         CHECK_FALSE(std::regex_search(r.err, doubled));
     }
 }
+
+TEST_CASE("volume: what is left out is listed, in the text and in --json", "[volume]") {
+    Sandbox box;
+    box.write("floor.scene", R"(sphere "ball" { center 0 1 0  radius 1 }
+polygon "floor" { vertices -5 0 -5  -5 0 5  5 0 5  5 0 -5 }
+)");
+    Result r = box.run(strahl("volume floor.scene --rays 128 --json"));
+    REQUIRE(r.code == 0);
+    auto j = nlohmann::json::parse(r.out);
+    CHECK(std::abs(j["volume"].get<double>() / (4.0 / 3.0 * kPi) - 1.0) < 1e-3);
+    REQUIRE(j["left_out"].size() == 1);
+    CHECK(j["left_out"][0]["what"] == "'floor'");
+    CHECK(j["left_out"][0]["at"] == "floor.scene:2:1");
+    CHECK(j["left_out"][0]["surfaces"] == 1);
+    CHECK(j["left_out"][0]["open_edges"] == 4);
+    CHECK(j["warnings"].empty());
+    Result t = box.run(strahl("volume floor.scene --rays 128"));
+    CHECK_THAT(t.out, Catch::Contains("solids        1 measured, 1 left out (see the notes)"));
+    CHECK_THAT(t.out, Catch::Contains("note: left out 'floor': it does not close a solid: 4 "
+                                      "edges belong to one surface only"));
+    // The sum of the solids is the ball's, never -inf from the surface's endless line.
+    CHECK_THAT(t.out, !Catch::Contains("-inf") && !Catch::Contains("the solids overlap"));
+    // Nothing left: exit 2, saying why.
+    box.write("only.scene", "polygon { vertices -5 0 -5  -5 0 5  5 0 5  5 0 -5 }\n");
+    Result none = box.run(strahl("volume only.scene"));
+    CHECK(none.code == 2);
+    CHECK_THAT(none.err,
+               Catch::Contains("nothing to measure") && Catch::Contains("does not close a solid"));
+}
+
+TEST_CASE("volume: the groups are reported, each with its window's rays", "[volume]") {
+    Sandbox box;
+    box.write("far.scene",
+              "sphere { center 0 0 0  radius 1 }\nsphere { center 100000 0 0  radius 1 }\n");
+    Result r = box.run(strahl("volume far.scene --rays 256"));
+    REQUIRE(r.code == 0);
+    CHECK_THAT(r.out, Catch::Contains("groups        2 windows, one for each group of solids "
+                                      "whose boxes overlap"));
+    CHECK_THAT(r.out,
+               Catch::Contains("1 solid from the sphere at far.scene:2:1, 181 rays per side"));
+    auto j = nlohmann::json::parse(box.run(strahl("volume far.scene --rays 256 --json")).out);
+    REQUIRE(j["groups"].size() == 2);
+    CHECK(j["groups"][1]["rays_per_side"] == 181);
+    CHECK(std::abs(j["volume"].get<double>() / (8.0 / 3.0 * kPi) - 1.0) < 1e-3);
+}
+
+TEST_CASE("volume: directions of any size, and a margin above 1", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result huge = box.run(strahl("volume solids.scene --rays 64 --dir 1e300 1e300 0 --json"));
+    CHECK(huge.code == 0);
+    Result one = box.run(strahl("volume solids.scene --rays 64 --margin 1"));
+    CHECK(one.code == 2);
+    CHECK_THAT(one.err, Catch::Contains("--margin must be more than 1"));
+    CHECK(box.run(strahl("volume solids.scene --rays 64 --margin 1.001 -q")).code == 0);
+}
+
+TEST_CASE("volume: hints under --camera scene point to what works with it", "[volume]") {
+    Sandbox box;
+    box.write("inside.scene",
+              std::string(kSolids) + "perspective { eye 0 0 0  look_at 0 0 1  fov 60 }\n");
+    Result r = box.run(strahl("volume inside.scene --camera scene --rays 32"));
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("leave out --camera scene"));
+    CHECK_THAT(r.err, !Catch::Contains("--projection parallel"));
+    // --views with the scene's camera: positions around its look_at, not a refusal.
+    box.write("seen.scene",
+              std::string(kSolids) + "perspective { eye 1 1 -14  look_at 1 0.5 0  fov 40 }\n");
+    Result v = box.run(strahl("volume seen.scene --camera scene --views 3 --rays 64 --json"));
+    REQUIRE(v.code == 0);
+    CHECK(nlohmann::json::parse(v.out)["views"].size() == 3);
+}
+
+TEST_CASE("volume: --adaptive needs more than one lattice to measure its error", "[volume]") {
+    Sandbox box;
+    box.write("solids.scene", kSolids);
+    Result r = box.run(strahl("volume solids.scene --adaptive --replicas 1"));
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains("--replicas 2 or more"));
+}

@@ -148,8 +148,21 @@ TEST_CASE("volume solids: meshes shell by shell, cavities kept, inside-out shell
         CHECK(std::abs(r.volume - 8.0) < 1e-5);
         CHECK(any_note(r, "inside out"));
         REQUIRE(r.meshes.size() == 1);
+        // Its divergence theorem is that of what was measured, beside its own ray cast.
         CHECK(r.meshes[0].divergence_volume == Approx(8.0));
+        REQUIRE(r.meshes[0].ray_cast);
+        CHECK(*r.meshes[0].ray_cast == Approx(r.volume));
         CHECK_FALSE(any_note(r, "overlap"));
+    }
+    SECTION("a mesh beside a sphere: compared with its own ray cast, not the scene's") {
+        write("cube.stl", outer);
+        std::string scene = (dir / "beside.scene").string();
+        std::ofstream(scene) << "mesh { file \"cube.stl\" }\nsphere { center 9 0 0  radius 1 }\n";
+        VolumeReport r = measure_volume(load_scene(scene, nullptr, false), {});
+        REQUIRE(r.meshes.size() == 1);
+        REQUIRE(r.meshes[0].ray_cast);
+        CHECK(std::abs(*r.meshes[0].ray_cast - 8.0) < 1e-4);
+        CHECK(std::abs(r.volume - 8.0 - kBall) < 1e-4);
     }
     SECTION("a hollow cube: the inner wall wound inwards is a cavity, not inside out") {
         VolumeReport r =
@@ -319,4 +332,24 @@ TEST_CASE("volume solids: only a positive winding is inside", "[volume]") {
     REQUIRE(line.windings.size() == 1);
     CHECK(line.windings[0].winding == -1);
     CHECK_FALSE(line.open_end);
+}
+
+TEST_CASE("volume solids: SPD's balls and mount measure their spheres, not their floors",
+          "[volume][nff]") {
+    const std::string spd = std::string(STRAHL_SOURCE_DIR) + "/scenes/spd/";
+    // The sum of balls-s4's 7381 closed forms; the floor polygon is left out with a note.
+    VolumeReport balls = measure_volume(load_scene(spd + "balls-s4.nff"), {});
+    CHECK(std::abs(balls.volume - 0.78216720239) < 1e-5);
+    CHECK(balls.solids == 7381);
+    REQUIRE(balls.left_out.size() == 1);
+    CHECK_THAT(balls.left_out[0].what, Catch::StartsWith("the polygon at"));
+    CHECK(balls.warnings.empty());
+    // mount: a fractal mountain of open triangles, and four glass spheres.
+    VolumeRequest req;
+    req.rays = 512;
+    VolumeReport mount = measure_volume(load_scene(spd + "mount.nff"), req);
+    CHECK(mount.solids == 4);
+    CHECK(within(mount, *mount.exact_sum));
+    REQUIRE(mount.left_out.size() == 1);
+    CHECK(mount.left_out[0].surfaces == 512);
 }
