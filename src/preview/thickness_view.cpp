@@ -4,23 +4,18 @@
 #include <algorithm>
 
 #include "volume/map_image.h"
+#include "volume/solids.h"
 #include "volume/thickness_map.h"
 #include "volume/view.h"
 
 namespace strahl {
 
 MapSolids map_solids(const Scene& scene) {
-    // The same rule as select_solids in volume/measure.cpp, which is private to it; here a
-    // left-out shape needs no note, and an unbounded one is skipped instead of an error.
+    // What `strahl volume` measures; an unbounded solid, which it refuses, is only left out.
     MapSolids solids;
-    solids.scene.source = scene.source;
-    for (const Primitive& p : scene.primitives) {
-        bool is_surface = is_bare_surface(p.shape);
-        if (std::holds_alternative<Plane>(p.shape) || !bounds(p.shape).finite()) continue;
-        if (!is_surface && !is_solid(p.shape)) continue;
-        solids.scene.primitives.push_back(p);
-        solids.surface.push_back(is_surface);
-    }
+    solids.scene = std::move(select_solids(scene).scene);
+    for (const Primitive& p : solids.scene.primitives)
+        solids.surface.push_back(is_bare_surface(p.shape));
     solids.bvh = build_bvh(solids.scene.primitives);
     return solids;
 }

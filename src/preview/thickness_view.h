@@ -10,8 +10,8 @@
 
 namespace strahl {
 
-/// The bounded closed solids and bare surfaces of a scene, chosen as `strahl volume` chooses
-/// them (planes, unbounded and open shapes are left out), with their BVH.
+/// The solids and closed shells of a scene, chosen as `strahl volume` chooses them
+/// (volume/solids.h: planes, unbounded and open shapes, open shells left out), with their BVH.
 struct MapSolids {
     Scene scene;
     Bvh bvh;

@@ -291,6 +291,7 @@ std::string left_out_note(const LeftOut& l) {
 VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
     VolumeReport report;
     SolidSelection sel = select_solids(scene);
+    if (!sel.unbounded.empty()) throw sel.unbounded.front();
     report.left_out = sel.left_out;
     for (const LeftOut& l : sel.left_out) report.notes.push_back(left_out_note(l));
     for (const Mended& m : sel.mended) report.notes.push_back(fmt::format("{}: {}", m.what, m.how));

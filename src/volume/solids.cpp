@@ -183,10 +183,13 @@ SolidSelection select_solids(const Scene& scene) {
                             describe_kind(p)));
             continue;
         }
-        if (!box.finite())
-            throw InputError(p.loc, fmt::format("{} is unbounded, so its volume is infinite (give "
-                                                "it two ends, or leave it out)",
-                                                describe_kind(p)));
+        if (!box.finite()) {
+            sel.unbounded.emplace_back(p.loc, fmt::format("{} is unbounded, so its volume is "
+                                                          "infinite (give it two ends, or leave "
+                                                          "it out)",
+                                                          describe_kind(p)));
+            continue;
+        }
         if (std::holds_alternative<TriangleMesh>(base)) {
             origins.push_back({&p, {}});
             meshes.emplace_back();

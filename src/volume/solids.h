@@ -41,10 +41,13 @@ struct SolidSelection {
     /// Solids that are empty (an intersection whose parts' boxes do not overlap): volume 0,
     /// known without a ray.
     std::vector<std::string> empty;
+    /// Solids without a finite box, which no volume can be given: volume mode refuses them (at
+    /// the first one's statement), the preview's thickness map leaves them out.
+    std::vector<InputError> unbounded;
 };
 
-/// Throws InputError for an unbounded solid, at its statement. Leaves out planes (a half-space),
-/// open cylinders and cones, and open shells; an empty result is for the caller to refuse.
+/// Leaves out planes (a half-space), open cylinders and cones, and open shells; an empty result
+/// is for the caller to refuse.
 SolidSelection select_solids(const Scene& scene);
 
 /// "'name'" for a named primitive, or "the sphere at a.scene:3:1".
