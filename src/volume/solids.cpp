@@ -15,11 +15,14 @@ namespace strahl {
 
 namespace {
 
-/// Where the triangles of a group of shells came from: one mesh primitive, or the scene's lone
-/// triangles and polygons (each triangle naming its primitive).
+/// Triangles that shells are made of, in world coordinates, and where they came from: one mesh
+/// primitive, or the scene's lone triangles and polygons (each triangle naming its primitive).
 struct Origin {
     const Primitive* mesh = nullptr;        ///< a mesh primitive, or null for the lone surfaces
+    std::size_t index = 0;                  ///< the mesh primitive's index in the scene
+    Mesh triangles;                         ///< unwelded: three corners each
     std::vector<std::size_t> primitive_of;  ///< lone surfaces: each triangle's primitive
+    bool intact = true;  ///< every shell closed and wound outwards: measured as it is
 };
 
 /// A closed shell on its way to being measured.
@@ -159,16 +162,22 @@ std::string describe_kind(const Primitive& p, const char* adjective) {
     return fmt::format("the {}{} at {}", adjective, shape_name(p.shape), to_string(p.loc));
 }
 
-SolidSelection select_solids(const Scene& scene) {
-    SolidSelection sel;
-    sel.scene.source = scene.source;
-    sel.scene.materials = scene.materials;
+namespace {
 
-    std::vector<Origin> origins(1);  // origins[0]: the lone triangles and polygons
-    Mesh lone;
-    std::vector<Mesh> meshes;  // per origin from 1 on
-    meshes.emplace_back();
-    for (const Primitive& p : scene.primitives) {
+/// "3 surfaces (the first, the triangle at a.scene:4:1)", or the one surface.
+std::string describe_surfaces(const Scene& scene, const std::vector<std::size_t>& prims) {
+    const Primitive& first = scene.primitives[prims.front()];
+    if (prims.size() == 1) return describe_primitive(first);
+    return fmt::format("{} surfaces (the first, {})", prims.size(), describe_primitive(first));
+}
+
+/// Sorts the scene's primitives: solids straight into the selection, planes and open surfaces
+/// into its left-out list, and the surfaces shells are made of into origins (origins[0] the lone
+/// triangles and polygons, then one per mesh).
+std::vector<Origin> sort_primitives(const Scene& scene, SolidSelection& sel) {
+    std::vector<Origin> origins(1);
+    for (std::size_t i = 0; i < scene.primitives.size(); ++i) {
+        const Primitive& p = scene.primitives[i];
         const Shape& base = untransformed(p.shape);
         if (std::holds_alternative<Plane>(base)) {
             sel.left_out.push_back(
@@ -178,28 +187,28 @@ SolidSelection select_solids(const Scene& scene) {
         Bounds box = bounds(p.shape);
         if (box.empty()) {
             sel.empty.push_back(
-                fmt::format("{} is empty: its parts' boxes do not overlap, so its "
-                            "volume is 0",
+                fmt::format("{} is empty: its parts' boxes do not overlap, so its volume is 0",
                             describe_kind(p)));
             continue;
         }
         if (!box.finite()) {
-            sel.unbounded.emplace_back(p.loc, fmt::format("{} is unbounded, so its volume is "
-                                                          "infinite (give it two ends, or leave "
-                                                          "it out)",
-                                                          describe_kind(p)));
+            sel.unbounded.emplace_back(
+                p.loc, fmt::format("{} is unbounded, so its volume is infinite (give it two "
+                                   "ends, or leave it out)",
+                                   describe_kind(p)));
             continue;
         }
         if (std::holds_alternative<TriangleMesh>(base)) {
-            origins.push_back({&p, {}});
-            meshes.emplace_back();
-            add_surface(meshes.back(), p.shape);
+            Origin mesh;
+            mesh.mesh = &p;
+            mesh.index = i;
+            add_surface(mesh.triangles, p.shape);
+            origins.push_back(std::move(mesh));
             continue;
         }
         if (is_bare_surface(p.shape)) {
-            std::size_t n = add_surface(lone, p.shape);
-            origins[0].primitive_of.insert(origins[0].primitive_of.end(), n,
-                                           static_cast<std::size_t>(&p - scene.primitives.data()));
+            std::size_t n = add_surface(origins[0].triangles, p.shape);
+            origins[0].primitive_of.insert(origins[0].primitive_of.end(), n, i);
             continue;
         }
         if (!is_solid(p.shape)) {
@@ -208,147 +217,153 @@ SolidSelection select_solids(const Scene& scene) {
             continue;
         }
         sel.scene.primitives.push_back(p);
-        sel.source.push_back(static_cast<std::size_t>(&p - scene.primitives.data()));
+        sel.source.push_back(i);
     }
-    meshes[0] = std::move(lone);
+    return origins;
+}
 
-    // Every origin's shells: the open ones left out, the closed ones wound consistently.
-    std::vector<Candidate> closed;
-    std::vector<bool> intact(origins.size(), true);  // every shell closed and consistent
-    for (std::size_t o = 0; o < origins.size(); ++o) {
-        const Origin& origin = origins[o];
-        std::size_t open_shells = 0, open_edges = 0, open_triangles = 0, shells = 0;
-        for (MeshShell& shell : split_shells(meshes[o])) {
-            ++shells;
-            std::vector<std::size_t> prims;
-            if (!origin.mesh) {
-                for (std::int32_t t : shell.triangles)
-                    prims.push_back(origin.primitive_of[static_cast<std::size_t>(t)]);
-                std::sort(prims.begin(), prims.end());
-                prims.erase(std::unique(prims.begin(), prims.end()), prims.end());
-            }
-            if (!shell.closed()) {
-                intact[o] = false;
-                if (!origin.mesh) {
-                    // Lone surfaces: one note per open shell, at its first surface.
-                    const Primitive& first = scene.primitives[prims.front()];
-                    sel.left_out.push_back(
-                        {prims.size() == 1 ? describe_primitive(first)
-                                           : fmt::format("{} surfaces (the first, {})",
-                                                         prims.size(), describe_primitive(first)),
-                         fmt::format("{} not close a solid: {} edge{} belong{} to one surface "
-                                     "only",
-                                     prims.size() == 1 ? "it does" : "they do", shell.open_edges,
-                                     shell.open_edges == 1 ? "" : "s",
-                                     shell.open_edges == 1 ? "s" : ""),
-                         first.loc, prims.size(), shell.open_edges});
-                    continue;
-                }
+/// The origin's closed shells, wound consistently, onto `closed`; its open shells, and those
+/// that cannot be wound consistently, into the left-out list.
+void take_shells(const Scene& scene, std::size_t o, Origin& origin, SolidSelection& sel,
+                 std::vector<Candidate>& closed) {
+    std::size_t open_shells = 0, open_edges = 0, open_triangles = 0, shells = 0;
+    for (MeshShell& shell : split_shells(origin.triangles)) {
+        ++shells;
+        std::vector<std::size_t> prims;
+        if (!origin.mesh) {
+            for (std::int32_t t : shell.triangles)
+                prims.push_back(origin.primitive_of[static_cast<std::size_t>(t)]);
+            std::sort(prims.begin(), prims.end());
+            prims.erase(std::unique(prims.begin(), prims.end()), prims.end());
+        }
+        if (!shell.closed()) {
+            origin.intact = false;
+            if (origin.mesh) {
+                // A mesh's open shells: one note for them all.
                 ++open_shells;
                 open_edges += shell.open_edges;
                 open_triangles += shell.mesh.triangles.size();
                 continue;
             }
-            Candidate c;
-            c.origin = o;
-            if (!origin.mesh) {
-                c.first_primitive = prims.front();
-                c.surfaces = prims.size();
-            }
-            c.mesh = std::move(shell.mesh);
-            if (shell.inconsistent_edges > 0) {
-                intact[o] = false;
-                std::optional<std::size_t> turned = orient_consistently(c.mesh);
-                if (!turned) {
-                    const std::string what =
-                        origin.mesh
-                            ? fmt::format("a shell of {} triangles of {}", c.mesh.triangles.size(),
-                                          mesh_name(scene, *origin.mesh))
-                            : fmt::format("{} surfaces (the first, {})", c.surfaces,
-                                          describe_primitive(scene.primitives[c.first_primitive]));
-                    sel.left_out.push_back(
-                        {what, "its triangles cannot be wound consistently (it is one-sided)",
-                         origin.mesh ? origin.mesh->loc : scene.primitives[c.first_primitive].loc,
-                         origin.mesh ? c.mesh.triangles.size() : c.surfaces, 0});
-                    continue;
-                }
-                c.turned = *turned;
-            }
-            closed.push_back(std::move(c));
-        }
-        if (origin.mesh && open_shells > 0)
+            // Lone surfaces: one note per open shell, at its first surface.
             sel.left_out.push_back(
-                {open_shells == shells ? mesh_name(scene, *origin.mesh)
-                                       : fmt::format("{} of the {} shells of {}", open_shells,
-                                                     shells, mesh_name(scene, *origin.mesh)),
-                 fmt::format("{} not close: {} edges belong to one triangle only (holes)",
-                             open_shells == 1 ? "it does" : "they do", open_edges),
-                 origin.mesh->loc, open_triangles, open_edges});
-    }
-
-    turn_inside_out_trees(closed);
-
-    // Meshes that needed nothing stay as they are; the rest are built anew from their closed
-    // shells, and each closed shell of lone surfaces becomes a mesh of its own.
-    std::vector<std::vector<const Candidate*>> per_origin(origins.size());
-    for (const Candidate& c : closed) {
-        if (c.inside_out) intact[c.origin] = false;
-        per_origin[c.origin].push_back(&c);
-    }
-    auto mend_notes = [&](const std::string& what, const SourceLoc& loc, std::size_t turned,
-                          std::size_t inside_out, std::size_t shells) {
-        if (turned > 0)
-            sel.mended.push_back({what,
-                                  fmt::format("{} of its triangles faced the other way from their "
-                                              "neighbours: turned to match",
-                                              turned),
-                                  loc});
-        if (inside_out > 0)
-            sel.mended.push_back(
-                {what,
-                 shells == 1 || inside_out == shells
-                     ? std::string("it is inside out (wound inwards, its signed volume is "
-                                   "negative): measured the right way round")
-                     : fmt::format("{} of its {} shells are inside out (wound inwards): measured "
-                                   "the right way round",
-                                   inside_out, shells),
-                 loc});
-    };
-    for (std::size_t o = 1; o < origins.size(); ++o) {
-        const Primitive& p = *origins[o].mesh;
-        const auto index = static_cast<std::size_t>(&p - scene.primitives.data());
-        if (intact[o] && !per_origin[o].empty()) {
-            sel.scene.primitives.push_back(p);
-            sel.source.push_back(index);
+                {describe_surfaces(scene, prims),
+                 fmt::format("{} not close a solid: {} edge{} belong{} to one surface only",
+                             prims.size() == 1 ? "it does" : "they do", shell.open_edges,
+                             shell.open_edges == 1 ? "" : "s", shell.open_edges == 1 ? "s" : ""),
+                 scene.primitives[prims.front()].loc, prims.size(), shell.open_edges});
             continue;
         }
-        if (per_origin[o].empty()) continue;
-        std::vector<std::array<Vec3, 3>> corners;
-        std::size_t turned = 0, inside_out = 0;
-        for (const Candidate* c : per_origin[o]) {
-            for (const auto& t : c->mesh.triangles)
-                corners.push_back({c->mesh.positions[static_cast<std::size_t>(t[0])],
-                                   c->mesh.positions[static_cast<std::size_t>(t[1])],
-                                   c->mesh.positions[static_cast<std::size_t>(t[2])]});
-            turned += c->turned;
-            inside_out += c->inside_out ? 1 : 0;
+        Candidate c;
+        c.origin = o;
+        if (!origin.mesh) {
+            c.first_primitive = prims.front();
+            c.surfaces = prims.size();
         }
-        mend_notes(mesh_name(scene, p), p.loc, turned, inside_out, per_origin[o].size());
-        Primitive mended = p;
-        mended.shape = make_triangle_mesh(corners, {});
-        sel.scene.primitives.push_back(std::move(mended));
-        sel.source.push_back(index);
+        c.mesh = std::move(shell.mesh);
+        if (shell.inconsistent_edges > 0) {
+            origin.intact = false;
+            std::optional<std::size_t> turned = orient_consistently(c.mesh);
+            if (!turned) {
+                sel.left_out.push_back(
+                    {origin.mesh
+                         ? fmt::format("a shell of {} triangles of {}", c.mesh.triangles.size(),
+                                       mesh_name(scene, *origin.mesh))
+                         : describe_surfaces(scene, prims),
+                     "its triangles cannot be wound consistently (it is one-sided)",
+                     origin.mesh ? origin.mesh->loc : scene.primitives[c.first_primitive].loc,
+                     origin.mesh ? c.mesh.triangles.size() : c.surfaces, 0});
+                continue;
+            }
+            c.turned = *turned;
+        }
+        closed.push_back(std::move(c));
+    }
+    if (open_shells > 0)
+        sel.left_out.push_back(
+            {open_shells == shells ? mesh_name(scene, *origin.mesh)
+                                   : fmt::format("{} of the {} shells of {}", open_shells, shells,
+                                                 mesh_name(scene, *origin.mesh)),
+             fmt::format("{} not close: {} edges belong to one triangle only (holes)",
+                         open_shells == 1 ? "it does" : "they do", open_edges),
+             origin.mesh->loc, open_triangles, open_edges});
+}
+
+/// What was mended of a shell or a mesh's shells, as notes.
+void note_mended(SolidSelection& sel, const std::string& what, const SourceLoc& loc,
+                 std::size_t turned, std::size_t inside_out, std::size_t shells) {
+    if (turned > 0)
+        sel.mended.push_back({what,
+                              fmt::format("{} of its triangles faced the other way from their "
+                                          "neighbours: turned to match",
+                                          turned),
+                              loc});
+    if (inside_out > 0)
+        sel.mended.push_back(
+            {what,
+             inside_out == shells
+                 ? std::string("it is inside out (wound inwards, its signed volume is "
+                               "negative): measured the right way round")
+                 : fmt::format("{} of its {} shells are inside out (wound inwards): measured the "
+                               "right way round",
+                               inside_out, shells),
+             loc});
+}
+
+/// Adds the closed shells to the selection: a mesh that needed nothing as it is, the other
+/// meshes built anew from their closed shells, each closed shell of lone surfaces as a mesh of
+/// its own at its first surface's statement.
+void add_shells(const Scene& scene, const std::vector<Origin>& origins,
+                const std::vector<Candidate>& closed, SolidSelection& sel) {
+    std::vector<std::vector<const Candidate*>> per_origin(origins.size());
+    for (const Candidate& c : closed) per_origin[c.origin].push_back(&c);
+    for (std::size_t o = 1; o < origins.size(); ++o) {
+        if (per_origin[o].empty()) continue;
+        const Primitive& p = *origins[o].mesh;
+        bool intact = origins[o].intact;
+        for (const Candidate* c : per_origin[o]) intact = intact && !c->inside_out;
+        Primitive measured = p;
+        if (!intact) {
+            Mesh joined;
+            std::size_t turned = 0, inside_out = 0;
+            for (const Candidate* c : per_origin[o]) {
+                auto base = static_cast<std::int32_t>(joined.positions.size());
+                joined.positions.insert(joined.positions.end(), c->mesh.positions.begin(),
+                                        c->mesh.positions.end());
+                for (auto t : c->mesh.triangles)
+                    joined.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+                turned += c->turned;
+                inside_out += c->inside_out ? 1 : 0;
+            }
+            note_mended(sel, mesh_name(scene, p), p.loc, turned, inside_out, per_origin[o].size());
+            measured.shape = shell_shape(joined);
+        }
+        sel.scene.primitives.push_back(std::move(measured));
+        sel.source.push_back(origins[o].index);
     }
     for (const Candidate* c : per_origin[0]) {
         const Primitive& first = scene.primitives[c->first_primitive];
+        note_mended(
+            sel, fmt::format("{} surfaces (the first, {})", c->surfaces, describe_primitive(first)),
+            first.loc, c->turned, c->inside_out ? 1 : 0, 1);
         Primitive shell = first;
         shell.shape = shell_shape(c->mesh);
-        mend_notes(
-            fmt::format("{} surfaces (the first, {})", c->surfaces, describe_primitive(first)),
-            first.loc, c->turned, c->inside_out ? 1 : 0, 1);
         sel.scene.primitives.push_back(std::move(shell));
         sel.source.push_back(c->first_primitive);
     }
+}
+
+}  // namespace
+
+SolidSelection select_solids(const Scene& scene) {
+    SolidSelection sel;
+    sel.scene.source = scene.source;
+    sel.scene.materials = scene.materials;
+    std::vector<Origin> origins = sort_primitives(scene, sel);
+    std::vector<Candidate> closed;
+    for (std::size_t o = 0; o < origins.size(); ++o) take_shells(scene, o, origins[o], sel, closed);
+    turn_inside_out_trees(closed);
+    add_shells(scene, origins, closed, sel);
     return sel;
 }
 
