@@ -214,20 +214,6 @@ std::vector<Group> make_groups(const Scene& selected,
     return groups;
 }
 
-/// Whether the point lies inside the solid: the winding of the shape's crossings before it, along
-/// a line through it.
-bool contains(const Shape& shape, const Vec3& point, const Vec3& dir) {
-    CrossingList crossings;
-    strahl::crossings(shape, Ray{point, dir}, crossings);
-    int winding = 0;
-    for (const Crossing& c : crossings) {
-        if (!(c.t < 0.0)) break;
-        if (c.kind == CrossingKind::enter) ++winding;
-        if (c.kind == CrossingKind::exit) --winding;
-    }
-    return winding > 0;
-}
-
 /// Refuses a solid the scene camera's view does not wholly hold, where its shape tells; returns
 /// the solids only the rays can tell about.
 std::vector<std::size_t> check_in_view(const Scene& selected, const VolumeView& view,
@@ -250,7 +236,7 @@ std::vector<std::size_t> check_in_view(const Scene& selected, const VolumeView& 
                                        "--camera scene)",
                                        describe_primitive(p), where, central ? "image" : "window"));
             case InView::behind: {
-                if (central && contains(p.shape, view.origin, view.forward))
+                if (central && contains(p.shape, view.origin))
                     throw InputError(
                         p.loc, fmt::format("the camera{} is inside {}: central projection needs "
                                            "the eye outside every solid (move the camera out, or "
@@ -477,15 +463,9 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         // The divergence theorem of what was measured of it: its closed shells, wound outwards.
         for (std::size_t k = 0; k < sel.source.size(); ++k) {
             if (sel.source[k] != m.primitive) continue;
-            const auto* shape = std::get_if<TriangleMesh>(&sel.scene.primitives[k].shape);
-            if (!shape) continue;
-            Mesh measured;
-            for (const auto& tri : shape->geometry->corners) {
-                auto first = static_cast<std::int32_t>(measured.positions.size());
-                measured.positions.insert(measured.positions.end(), tri.begin(), tri.end());
-                measured.triangles.push_back({first, first + 1, first + 2});
-            }
-            c.divergence_volume = divergence_volume(measured);
+            const Shape& shape = sel.scene.primitives[k].shape;
+            if (!std::holds_alternative<TriangleMesh>(untransformed(shape))) continue;
+            c.divergence_volume = divergence_volume(surface_triangles(shape));
             for (std::size_t gi = 0; gi < groups.size(); ++gi)
                 if (groups[gi].members.size() == 1 && groups[gi].members[0] == k)
                     c.ray_cast = report.groups[gi].volume;

@@ -35,7 +35,7 @@ struct Candidate {
     bool inside_out = false;
     double volume = 0.0;  ///< signed, as wound (before turning it inside out)
     Bounds box;
-    std::optional<TriangleMesh> shape;  ///< built when a containment test needs it
+    std::optional<Shape> shape;  ///< built when a containment test needs it
 };
 
 std::string mesh_name(const Scene& scene, const Primitive& p) {
@@ -80,22 +80,6 @@ std::size_t add_surface(Mesh& mesh, const Shape& shape) {
     return mesh.triangles.size() - before;
 }
 
-/// A point strictly inside the closed shell `outer`: the winding of its crossings before the
-/// point, along a line through it, is not zero.
-bool inside_shell(const TriangleMesh& outer, const Vec3& p) {
-    // An oblique direction: a line along an axis would run along the faces of boxy meshes.
-    static const Vec3 kDir = glm::normalize(Vec3{0.5773502691896258, 0.6180339887498949, 0.5});
-    CrossingList crossings;
-    strahl::crossings(outer, Ray{p, kDir}, crossings);
-    int winding = 0;
-    for (const Crossing& c : crossings) {
-        if (!(c.t < 0.0)) break;
-        if (c.kind == CrossingKind::enter) ++winding;
-        if (c.kind == CrossingKind::exit) --winding;
-    }
-    return winding != 0;
-}
-
 TriangleMesh shell_shape(const Mesh& mesh) {
     std::vector<std::array<Vec3, 3>> corners;
     corners.reserve(mesh.triangles.size());
@@ -117,7 +101,7 @@ bool nested(Candidate& inner, Candidate& outer) {
     if (&inner == &outer || !box_inside(inner.box, outer.box)) return false;
     if (!outer.shape) outer.shape = shell_shape(outer.mesh);
     return std::all_of(inner.mesh.positions.begin(), inner.mesh.positions.end(),
-                       [&](const Vec3& p) { return inside_shell(*outer.shape, p); });
+                       [&](const Vec3& p) { return contains(*outer.shape, p); });
 }
 
 /// Turns every shell whose outermost enclosing shell is wound inwards. A shell wound inwards
@@ -150,6 +134,26 @@ void turn_inside_out_trees(std::vector<Candidate>& shells) {
 }
 
 }  // namespace
+
+Mesh surface_triangles(const Shape& shape) {
+    Mesh mesh;
+    add_surface(mesh, shape);
+    return mesh;
+}
+
+bool contains(const Shape& shape, const Vec3& point) {
+    // An oblique direction: a line along an axis would run along the faces of boxy shapes.
+    static const Vec3 kDir = glm::normalize(Vec3{0.5773502691896258, 0.6180339887498949, 0.5});
+    CrossingList crossings;
+    strahl::crossings(shape, Ray{point, kDir}, crossings);
+    int winding = 0;
+    for (const Crossing& c : crossings) {
+        if (!(c.t < 0.0)) break;
+        if (c.kind == CrossingKind::enter) ++winding;
+        if (c.kind == CrossingKind::exit) --winding;
+    }
+    return winding != 0;
+}
 
 std::string describe_primitive(const Primitive& p) {
     if (!p.name.empty()) return fmt::format("'{}'", p.name);

@@ -50,6 +50,14 @@ struct SolidSelection {
 /// is for the caller to refuse.
 SolidSelection select_solids(const Scene& scene);
 
+/// A surface's triangles (a triangle, a polygon cut along its diagonals, a mesh), moved or not,
+/// in world coordinates and facing as the surface does: three corners each, not welded.
+Mesh surface_triangles(const Shape& shape);
+
+/// Whether the point lies inside the solid or closed shell (inside out or not): the winding of
+/// its crossings before the point, along a line through it, is not zero.
+bool contains(const Shape& shape, const Vec3& point);
+
 /// "'name'" for a named primitive, or "the sphere at a.scene:3:1".
 std::string describe_primitive(const Primitive& p);
 /// "the cylinder 'pipe'" or "the cylinder at a.scene:3:1", with `adjective` ("open ") before
