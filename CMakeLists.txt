@@ -65,6 +65,24 @@ endforeach()
 
 add_subdirectory(src)
 
+# A Debian package of the installation: cpack --config build/<preset>/CPackConfig.cmake, or
+# tools/check-deb, which also installs it with apt and runs it. Its dependencies are those of
+# the libraries the executable and its modules link (dpkg-shlibdeps).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME strahl)
+set(CPACK_PACKAGE_VENDOR "strahl")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "educational Whitted raytracer with a volume-by-ray-casting mode")
+set(CPACK_PACKAGE_DESCRIPTION "strahl renders scenes (its own format, SPD's NFF files, triangle
+meshes) with Whitted ray tracing, measures the volume of their solids by casting rays through
+them, and explains single rays: their crossings, pieces and shading.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "strahl developers")
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
 if(STRAHL_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)

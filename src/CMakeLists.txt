@@ -65,8 +65,8 @@ endfunction()
 
 # Values, boxes, limits, diagnostics, threads, file output: the standard library, GLM and fmt.
 strahl_layer(core
-    SOURCES diag.cpp file_output.cpp memory_budget.cpp parallel.cpp quartic.cpp worker_pool.cpp
-        zeroed_pages.cpp
+    SOURCES diag.cpp file_output.cpp memory_budget.cpp module_file.cpp parallel.cpp quartic.cpp
+        worker_pool.cpp zeroed_pages.cpp
     PUBLIC_LINK glm::glm Threads::Threads
     PRIVATE_LINK fmt::fmt)
 target_compile_features(strahl_core PUBLIC cxx_std_20)
@@ -189,3 +189,30 @@ target_link_options(strahl PRIVATE -Wl,-z,now)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
 set_target_properties(strahl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The manual page, from the commands' own help (tools/make-manpage), gzipped as Debian keeps them.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/strahl.1 ${PROJECT_BINARY_DIR}/strahl.1.gz
+    COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+        $<TARGET_FILE:Python3::Interpreter> ${PROJECT_SOURCE_DIR}/tools/make-manpage
+        $<TARGET_FILE:strahl> ${PROJECT_BINARY_DIR}/strahl.1
+    COMMAND gzip -9 -n -f -k ${PROJECT_BINARY_DIR}/strahl.1
+    DEPENDS strahl ${PROJECT_SOURCE_DIR}/tools/make-manpage
+    COMMENT "Writing the manual page strahl.1 from strahl's help"
+    VERBATIM)
+add_custom_target(strahl_manpage ALL DEPENDS ${PROJECT_BINARY_DIR}/strahl.1.gz)
+
+# The installation: bin/strahl, its modules in lib/strahl/ (core/module_file.h finds them there
+# from the executable), the manual page and the documents.
+include(GNUInstallDirs)
+set(strahl_module_install_dir lib/strahl)  # core/module_file.h: kInstalledModuleDir, from bin/
+install(TARGETS strahl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS strahl_io_module LIBRARY DESTINATION ${strahl_module_install_dir})
+install(FILES $<TARGET_FILE:strahl_io_module>.deps DESTINATION ${strahl_module_install_dir})
+if(STRAHL_BUILD_PREVIEW)
+    install(TARGETS strahl_preview_module LIBRARY DESTINATION ${strahl_module_install_dir})
+endif()
+install(FILES ${PROJECT_BINARY_DIR}/strahl.1.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR} RENAME copyright)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)

@@ -91,6 +91,10 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-layers
     --build-layers ${PROJECT_BINARY_DIR}/layers)
 
+# The installation works from its prefix (cmake --install into a temporary folder).
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR}
+    ${PROJECT_SOURCE_DIR})
+
 # The fuzz targets, each replaying its seeds (a libFuzzer build adds them from the top instead).
 if(NOT STRAHL_FUZZ)
     add_subdirectory(fuzz)

@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-    # build
-    build-essential cmake ninja-build pkg-config git clang-format
+    # build: python3 writes the manual page, dpkg-dev's dpkg-shlibdeps the package's dependencies
+    build-essential cmake ninja-build pkg-config git clang-format python3 dpkg-dev
     # libraries
     libglm-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
     libtinyobjloader-dev libglfw3-dev libgl-dev

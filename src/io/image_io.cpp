@@ -54,9 +54,8 @@ void write_image(const std::string& path, const Image& image) {
     if (format->extension == "jpg" || format->extension == "jpeg")
         spec.attribute("Compression", "jpeg:95");
     if (format->extension == "png") {
-        // Level 3 and the "up" filter on every row (libpng's PNG_FILTER_UP): an 800x800 render
-        // encodes in 20 ms instead of the 31 ms of libpng's adaptive filter choice, and the
-        // file comes out smaller as well (docs/performance.md, session 5).
+        // Level 3 and the "up" filter on every row (libpng's PNG_FILTER_UP): faster to encode
+        // than libpng's adaptive filter choice, and a render's file comes out smaller as well.
         spec.attribute("png:compressionLevel", 3);
         spec.attribute("png:filter", 16);
     }

@@ -10,12 +10,12 @@
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <mutex>  // std::call_once
 #include <thread>
 
 #include "core/diag.h"
+#include "core/module_file.h"
 
 namespace strahl {
 
@@ -43,21 +43,13 @@ Loader& loader() {
     return instance;
 }
 
-/// The module sits beside the executable (the build puts both in build/<preset>/).
-std::string module_path() {
-    std::error_code ec;
-    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) return kModuleName;
-    return (exe.parent_path() / kModuleName).string();
-}
-
 /// How much the load yields to the render. On a machine whose every core renders, the load
 /// either takes time from the render (the render's own time grows) or waits for it (the whole
 /// process grows): at nice 0 it takes half a core for as long as it lasts, idle-only it
 /// follows the render, and the sum of the two times stays about the same. At nice +5 its
 /// scheduling weight is 335 against a render thread's 1024, a quarter of the core it shares:
-/// the setting that balanced the SPD benchmark's two ratios to POV-Ray once the load was
-/// opened leaves first (docs/performance.md, sessions 8 to 10, have the curves; +3 did before).
+/// the setting that balances the render's own time against the whole process's on the SPD
+/// benchmark (docs/performance.md).
 /// Where a core is free (fewer render threads, the scene being read, the render's ragged end,
 /// after it) the load runs at full speed whatever its weight.
 constexpr int kLoadNice = 5;
@@ -72,8 +64,8 @@ void yield_to_the_render() {
 /// it OpenImageIO's ustring table and GDCM's DICOM dictionaries). In 4 KiB pages that is ~7,000
 /// page faults, a fifth of the load on a virtual machine, where each costs ~9 us. So the arena is
 /// grown by that much at once and the kernel asked for transparent huge pages there: the same
-/// memory then comes in ~15 faults of 2 MiB (docs/performance.md, session 8). glibc and Linux
-/// specific; where either declines, the load is as before.
+/// memory then comes in ~15 faults of 2 MiB. glibc and Linux specific; where either declines,
+/// the arena grows page by page.
 void grow_arena_in_huge_pages() {
     constexpr std::size_t kHugePage = std::size_t{2} << 20;
     // glibc accepts an mmap threshold of at most 32 MiB; the block must stay under it to be
@@ -100,13 +92,12 @@ void grow_arena_in_huge_pages() {
 /// each. Opened together with the module, every one of ~260 libraries looks up its symbols
 /// along all of them, and most of ~250,000 lookups (a C++ library's references to its own
 /// vtables and functions) walk far: half the load's time. Opened leaves first, a library's
-/// scope is itself and what it needs, and the same libraries load in a third less time
-/// (docs/performance.md, session 10). A library that cannot open alone (one that uses a
-/// sibling it does not name) fails here and loads with the module, as all did before; a
-/// missing or stale list only costs that time back. What changes is which copy a symbol
-/// defined twice binds to: the ones seen are copies of the same code (C++ template and inline
-/// functions, BLAS's error handler), and objects that must be one per process (C++ static
-/// locals and template members) are "unique" symbols, which the loader keeps one of whatever
+/// scope is itself and what it needs, and the same libraries load in a third less time. A
+/// library that cannot open alone (one that uses a sibling it does not name) fails here and
+/// loads with the module; a missing or stale list only costs that time back. What changes is which
+/// copy a symbol defined twice binds to: the ones seen are copies of the same code (C++ template
+/// and inline functions, BLAS's error handler), and objects that must be one per process (C++
+/// static locals and template members) are "unique" symbols, which the loader keeps one of whatever
 /// the scope.
 void open_dependencies_leaves_first(const std::string& module) {
     std::ifstream list(module + ".deps");
@@ -118,7 +109,7 @@ void open_dependencies_leaves_first(const std::string& module) {
 
 void load() {
     Loader& l = loader();
-    std::string path = module_path();
+    std::string path = module_file(kModuleName);
     yield_to_the_render();
     grow_arena_in_huge_pages();
     open_dependencies_leaves_first(path);

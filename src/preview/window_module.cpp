@@ -3,10 +3,10 @@
 
 #include <dlfcn.h>
 
-#include <filesystem>
 #include <string>
 
 #include "core/diag.h"
+#include "core/module_file.h"
 
 namespace strahl {
 
@@ -16,20 +16,12 @@ constexpr const char* kModuleName = "libstrahl-preview.so";
 
 using ApiFn = const PreviewWindowApi* (*)();
 
-/// The module sits beside the executable (the build puts both in build/<preset>/).
-std::string module_path() {
-    std::error_code ec;
-    std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    if (ec) return kModuleName;
-    return (exe.parent_path() / kModuleName).string();
-}
-
 }  // namespace
 
 const PreviewWindowApi& load_preview_module() {
     static const PreviewWindowApi* api = nullptr;
     if (api) return *api;
-    std::string path = module_path();
+    std::string path = module_file(kModuleName);
     // RTLD_NOW: every GLFW and OpenGL call is bound here, on the window's thread, so none
     // waits later for the dynamic loader while the image module loads in the background.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
