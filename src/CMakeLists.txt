@@ -66,7 +66,7 @@ endfunction()
 # Values, boxes, limits, diagnostics, threads, file output: the standard library, GLM and fmt.
 strahl_layer(core
     SOURCES diag.cpp file_output.cpp memory_budget.cpp module_file.cpp parallel.cpp quartic.cpp
-        worker_pool.cpp zeroed_pages.cpp
+        read_file.cpp worker_pool.cpp zeroed_pages.cpp
     PUBLIC_LINK glm::glm Threads::Threads
     PRIVATE_LINK fmt::fmt)
 target_compile_features(strahl_core PUBLIC cxx_std_20)

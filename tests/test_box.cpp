@@ -101,7 +101,8 @@ TEST_CASE("box: an oblique ray meets the face it should", "[box]") {
     CHECK_THAT(hit->t, WithinAbs(0.25, kExact));
     CHECK(hit->part == Part::face_x_lo);
     Vec3 point, normal;
-    surface_at(kBox, ray.at(hit->t), hit->part, point, normal);
+    const OnSurface on = surface_at(kBox, ray.at(hit->t), hit->part);
+    point = on.point, normal = on.normal;
     CHECK(normal == Vec3{-1.0, 0.0, 0.0});
     CHECK(point.x == 1.0);
     CHECK_THAT(point.y, WithinAbs(0.125, kExact));
@@ -216,7 +217,8 @@ TEST_CASE("box: crossings of random lines agree with an inside test and with fir
         // The crossing points lie on the faces their parts name.
         for (const Crossing& c : x) {
             Vec3 point, normal;
-            surface_at(b, line.at(c.t), c.part, point, normal);
+            const OnSurface on = surface_at(b, line.at(c.t), c.part);
+            point = on.point, normal = on.normal;
             CHECK(glm::length(point - line.at(c.t)) <= kExact * 10.0);
             CHECK((glm::dot(normal, line.dir) < 0.0) == (c.kind == CrossingKind::enter));
         }
@@ -269,14 +271,17 @@ TEST_CASE("box: lines parallel to faces", "[box]") {
 
 TEST_CASE("box: surface_at projects onto the named face, or the nearest one", "[box]") {
     Vec3 point, normal;
-    surface_at(kBox, Vec3{3.0 + 1e-9, 0.25, 2.0}, Part::face_x_hi, point, normal);
+    const OnSurface on = surface_at(kBox, Vec3{3.0 + 1e-9, 0.25, 2.0}, Part::face_x_hi);
+    point = on.point, normal = on.normal;
     CHECK(point == Vec3{3.0, 0.25, 2.0});
     CHECK(normal == Vec3{1.0, 0.0, 0.0});
     // A point near an edge, slightly outside both faces: clamped onto the named face.
-    surface_at(kBox, Vec3{2.0, 1.0 + 1e-9, 4.5 + 1e-9}, Part::face_z_hi, point, normal);
+    const OnSurface on_edge = surface_at(kBox, Vec3{2.0, 1.0 + 1e-9, 4.5 + 1e-9}, Part::face_z_hi);
+    point = on_edge.point, normal = on_edge.normal;
     CHECK(point == Vec3{2.0, 1.0, 4.5});
     CHECK(normal == Vec3{0.0, 0.0, 1.0});
-    surface_at(kBox, Vec3{2.0, -1.9, 3.0}, Part::surface, point, normal);
+    const OnSurface on_nearest = surface_at(kBox, Vec3{2.0, -1.9, 3.0}, Part::surface);
+    point = on_nearest.point, normal = on_nearest.normal;
     CHECK(point == Vec3{2.0, -2.0, 3.0});
     CHECK(normal == Vec3{0.0, -1.0, 0.0});
 }

@@ -149,7 +149,8 @@ TEST_CASE("cone: the slanted side's normal matches the profile's normal", "[cone
     auto hit = first_hit(kFrustum, ray, Range::forward());
     REQUIRE(hit);
     Vec3 point, normal;
-    surface_at(kFrustum, ray.at(hit->t), hit->part, point, normal);
+    const OnSurface on = surface_at(kFrustum, ray.at(hit->t), hit->part);
+    point = on.point, normal = on.normal;
     CHECK_THAT(distance(normal, Vec3{2.0, 0.0, 1.0} / std::sqrt(5.0)), WithinAbs(0.0, kExact));
     CHECK_THAT(distance(point, Vec3{1.5, 0.0, 1.0}), WithinAbs(0.0, kExact));
 
@@ -158,7 +159,8 @@ TEST_CASE("cone: the slanted side's normal matches the profile's normal", "[cone
         auto h = first_hit(kPointed, across, Range::forward());
         REQUIRE(h);
         CHECK_THAT(h->t, WithinAbs(2.5, kExact));
-        surface_at(kPointed, across.at(h->t), h->part, point, normal);
+        const OnSurface on_pointed = surface_at(kPointed, across.at(h->t), h->part);
+        point = on_pointed.point, normal = on_pointed.normal;
         CHECK_THAT(distance(normal, Vec3{0.0, -1.0, 1.0} / std::sqrt(2.0)), WithinAbs(0.0, kExact));
     }
     SECTION("an oblique cone, all round the side") {
@@ -180,7 +182,8 @@ TEST_CASE("cone: the slanted side's normal matches the profile's normal", "[cone
             REQUIRE(hi);
             CHECK(hi->part == Part::surface);
             CHECK_THAT(hi->t, WithinAbs(3.0, kExact));
-            surface_at(c, ray_in.at(hi->t), hi->part, point, normal);
+            const OnSurface on_hit = surface_at(c, ray_in.at(hi->t), hi->part);
+            point = on_hit.point, normal = on_hit.normal;
             CHECK_THAT(distance(normal, n_true), WithinAbs(0.0, kExact));
             CHECK_THAT(distance(point, on_side), WithinAbs(0.0, kExact));
         }
@@ -195,7 +198,8 @@ TEST_CASE("cone, capped: caps are hit with the right part and normal", "[cone]")
         REQUIRE(hit);
         CHECK(hit->part == Part::cap_top);
         CHECK_THAT(hit->t, WithinAbs(3.0, kExact));
-        surface_at(kFrustum, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(kFrustum, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         CHECK(normal == Vec3{0.0, 0.0, 1.0});
         CHECK_THAT(distance(point, Vec3{0.3, 0.2, 2.0}), WithinAbs(0.0, kExact));
     }
@@ -205,7 +209,8 @@ TEST_CASE("cone, capped: caps are hit with the right part and normal", "[cone]")
         REQUIRE(hit);
         CHECK(hit->part == Part::cap_base);
         CHECK_THAT(hit->t, WithinAbs(3.0, kExact));
-        surface_at(kFrustum, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(kFrustum, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         CHECK(normal == Vec3{0.0, 0.0, -1.0});
         // It leaves through the side where the radius has shrunk to 1.5.
         CrossingList x = crossings_of(kFrustum, ray);
@@ -452,7 +457,8 @@ TEST_CASE("cone: an inverted cone, the point at the base", "[cone]") {
     CHECK_THAT(x[0].t, WithinAbs(3.5, kExact));
     CHECK_THAT(x[1].t, WithinAbs(6.5, kExact));
     Vec3 point, normal;
-    surface_at(c, across.at(x[0].t), x[0].part, point, normal);
+    const OnSurface on = surface_at(c, across.at(x[0].t), x[0].part);
+    point = on.point, normal = on.normal;
     // The side faces outwards and downwards: (-1, 0, -1)/sqrt 2 at (-1.5, 0, 1.5).
     CHECK_THAT(distance(normal, Vec3{-1.0, 0.0, -1.0} / std::sqrt(2.0)), WithinAbs(0.0, kExact));
     CHECK_THAT(distance(normal, profile_normal(c, point)), WithinAbs(0.0, kExact));
@@ -704,7 +710,8 @@ Tally run_case(bool capped, int scale_index, bool far) {
         ++tally.samples;
 
         Vec3 point, normal;
-        surface_at(cone, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(cone, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         Vec3 facing = glm::dot(ray.dir, normal) < 0.0 ? normal : -normal;
         if (hit->part != Part::surface) ++tally.from_caps;
 

@@ -53,7 +53,8 @@ void check_crossings(const Shape& s, const Ray& line, const std::vector<Expected
 
 Vec3 normal_at(const Shape& s, const Ray& ray, const Crossing& c) {
     Vec3 point, normal;
-    surface_at(s, ray.at(c.t), c.part, c.element, point, normal);
+    const OnSurface on = surface_at(s, ray.at(c.t), c.part, c.element);
+    point = on.point, normal = on.normal;
     return normal;
 }
 
@@ -131,12 +132,14 @@ TEST_CASE("csg: the normal of a hit on a subtracted leaf is turned round", "[csg
     CHECK_THAT(hit->t, WithinAbs(2.5, kExact));
     CHECK(hit->element == 1);
     Vec3 point, normal;
-    surface_at(bitten, ray.at(hit->t), hit->part, hit->element, point, normal);
+    const OnSurface on = surface_at(bitten, ray.at(hit->t), hit->part, hit->element);
+    point = on.point, normal = on.normal;
     CHECK(glm::length(normal - Vec3{1, 0, 0}) <= kExact);  // out of the solid, at the ray
     CHECK(glm::length(point - Vec3{0.5, 0, 0}) <= kExact);
     // Without the leaf, the nearest surface is found.
     Vec3 p2, n2;
-    surface_at(Shape{bitten}, ray.at(hit->t), Part::surface, p2, n2);
+    const OnSurface on_p2 = surface_at(Shape{bitten}, ray.at(hit->t), Part::surface);
+    p2 = on_p2.point, n2 = on_p2.normal;
     CHECK(glm::length(n2 - normal) <= kExact);
 }
 
@@ -460,8 +463,10 @@ TEST_CASE("csg: a transformed CSG answers as its leaves moved one by one", "[csg
         if (!a) continue;
         ++hits;
         Vec3 pa, na, pb, nb;
-        surface_at(whole, ray.at(a->t), a->part, a->element, pa, na);
-        surface_at(leafwise, ray.at(b->t), b->part, b->element, pb, nb);
+        const OnSurface on_pa = surface_at(whole, ray.at(a->t), a->part, a->element);
+        pa = on_pa.point, na = on_pa.normal;
+        const OnSurface on_pb = surface_at(leafwise, ray.at(b->t), b->part, b->element);
+        pb = on_pb.point, nb = on_pb.normal;
         if (std::abs(a->t - b->t) > 1e-9 || glm::length(na - nb) > 1e-8) ++wrong;
     }
     CHECK(wrong == 0);

@@ -49,11 +49,10 @@ TEST_CASE("cylinder: the coursework's worked example", "[cylinder]") {
     CHECK_THAT(distance(i2, Vec3{-8.0, 15.0, 10.0}), WithinAbs(0.0, kExact));
 
     // The normal is radial: the point's offset from the axis divided by the radius.
-    Vec3 point, normal;
-    surface_at(c, i1, x[0].part, point, normal);
-    CHECK_THAT(distance(normal, Vec3{15.0, 8.0, 0.0} / 17.0), WithinAbs(0.0, kExact));
-    surface_at(c, i2, x[1].part, point, normal);
-    CHECK_THAT(distance(normal, Vec3{-8.0, 15.0, 0.0} / 17.0), WithinAbs(0.0, kExact));
+    CHECK_THAT(distance(surface_at(c, i1, x[0].part).normal, Vec3{15.0, 8.0, 0.0} / 17.0),
+               WithinAbs(0.0, kExact));
+    CHECK_THAT(distance(surface_at(c, i2, x[1].part).normal, Vec3{-8.0, 15.0, 0.0} / 17.0),
+               WithinAbs(0.0, kExact));
 
     auto hit = first_hit(c, line, Range::forward());
     REQUIRE(hit);
@@ -68,7 +67,8 @@ TEST_CASE("cylinder, capped: caps are hit with the right part and normal", "[cyl
         REQUIRE(hit);
         CHECK(hit->part == Part::cap_top);
         CHECK_THAT(hit->t, WithinAbs(3.0, kExact));
-        surface_at(kCapped, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(kCapped, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         CHECK(normal == Vec3{0.0, 0.0, 1.0});
         CHECK_THAT(distance(point, Vec3{0.3, 0.2, 2.0}), WithinAbs(0.0, kExact));
     }
@@ -78,7 +78,8 @@ TEST_CASE("cylinder, capped: caps are hit with the right part and normal", "[cyl
         REQUIRE(hit);
         CHECK(hit->part == Part::cap_base);
         CHECK_THAT(hit->t, WithinAbs(3.0, kExact));
-        surface_at(kCapped, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(kCapped, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         CHECK(normal == Vec3{0.0, 0.0, -1.0});
     }
     SECTION("the side, normal radial") {
@@ -87,7 +88,8 @@ TEST_CASE("cylinder, capped: caps are hit with the right part and normal", "[cyl
         REQUIRE(hit);
         CHECK(hit->part == Part::surface);
         CHECK_THAT(hit->t, WithinAbs(4.0, kExact));
-        surface_at(kCapped, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(kCapped, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         CHECK_THAT(distance(normal, Vec3{1.0, 0.0, 0.0}), WithinAbs(0.0, kExact));
     }
 }
@@ -151,9 +153,11 @@ TEST_CASE("cylinder, capped: an oblique axis", "[cylinder]") {
         CHECK_THAT(x[0].t, WithinAbs(1.0, kExact));
         CHECK_THAT(x[1].t, WithinAbs(2.0, kExact));
         Vec3 point, normal;
-        surface_at(c, line.at(x[0].t), x[0].part, point, normal);
+        const OnSurface on = surface_at(c, line.at(x[0].t), x[0].part);
+        point = on.point, normal = on.normal;
         CHECK_THAT(distance(normal, -c.axis), WithinAbs(0.0, kExact));
-        surface_at(c, line.at(x[1].t), x[1].part, point, normal);
+        const OnSurface on_exit = surface_at(c, line.at(x[1].t), x[1].part);
+        point = on_exit.point, normal = on_exit.normal;
         CHECK_THAT(distance(normal, c.axis), WithinAbs(0.0, kExact));
     }
     SECTION("across the axis through its middle: the side, one radius each way") {
@@ -166,7 +170,8 @@ TEST_CASE("cylinder, capped: an oblique axis", "[cylinder]") {
         CHECK_THAT(x[0].t, WithinAbs(3.5, kExact));
         CHECK_THAT(x[1].t, WithinAbs(4.5, kExact));
         Vec3 point, normal;
-        surface_at(c, line.at(x[0].t), x[0].part, point, normal);
+        const OnSurface on = surface_at(c, line.at(x[0].t), x[0].part);
+        point = on.point, normal = on.normal;
         CHECK_THAT(distance(normal, across), WithinAbs(0.0, kExact));
     }
 }

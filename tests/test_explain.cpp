@@ -28,8 +28,7 @@ void check_probe(const Shape& shape, double size, const std::vector<Ray>& lines,
             INFO(on.equation << " at t = " << c.t);
             REQUIRE(on.gradient > 0.0);
             CHECK(std::abs(on.value / on.gradient) <= 1e-9 * size);
-            Vec3 surface, normal;
-            surface_at(shape, p, c.part, c.element, surface, normal);
+            const auto [surface, normal] = surface_at(shape, p, c.part, c.element);
             const double step = 1e-4 * size;
             for (double sign : {1.0, -1.0}) {
                 Probe off = probe(shape, c.part, c.element, surface + sign * step * normal);

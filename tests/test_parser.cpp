@@ -17,7 +17,7 @@ std::string parse_error(std::string_view text) {
 }
 
 std::string where(const SourceLoc& loc) {
-    return std::to_string(loc.line) + ":" + std::to_string(loc.col);
+    return line_col(loc);
 }
 
 }  // namespace

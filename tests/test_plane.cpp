@@ -54,7 +54,8 @@ TEST_CASE("plane: it is hit from both sides", "[plane]") {
     CHECK_THAT(below->t, WithinAbs(6.0, kExact));
     // The outward normal is the plane's normal whichever side the ray came from.
     Vec3 point, normal;
-    surface_at(kFloor, from_below.at(below->t), below->part, point, normal);
+    const OnSurface on = surface_at(kFloor, from_below.at(below->t), below->part);
+    point = on.point, normal = on.normal;
     CHECK(normal == kFloor.normal);
     CHECK_THAT(point.z, WithinAbs(2.0, kExact));
 }
@@ -126,7 +127,8 @@ TEST_CASE("plane: crossings of the half-space", "[plane]") {
 
 TEST_CASE("plane: surface_at projects onto the plane, and bounds are infinite", "[plane]") {
     Vec3 point, normal;
-    surface_at(kTilted, Vec3{4.0, -1.0, 2.0}, Part::surface, point, normal);
+    const OnSurface on = surface_at(kTilted, Vec3{4.0, -1.0, 2.0}, Part::surface);
+    point = on.point, normal = on.normal;
     CHECK(normal == kTilted.normal);
     CHECK_THAT(glm::dot(point - kTilted.point, kTilted.normal), WithinAbs(0.0, kExact));
     // The projection moves the point along the normal only.

@@ -223,7 +223,8 @@ TEST_CASE("polygon: the Newell normal follows the right-hand rule", "[polygon]")
     SECTION("surface_at gives the normal and projects onto the plane") {
         Polygon p = make_polygon(in_xy(kL));
         Vec3 point, normal;
-        surface_at(p, Vec3{0.5, 0.5, 1e-3}, Part::surface, point, normal);
+        const OnSurface on = surface_at(p, Vec3{0.5, 0.5, 1e-3}, Part::surface);
+        point = on.point, normal = on.normal;
         CHECK(normal == Vec3{0.0, 0.0, 1.0});
         CHECK_THAT(distance(point, Vec3{0.5, 0.5, 0.0}), WithinAbs(0.0, kExact));
     }

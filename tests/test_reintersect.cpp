@@ -382,7 +382,8 @@ Tally run_case(Kind kind, int scale_index, bool far) {
         ++tally.samples;
 
         Vec3 point, normal;
-        surface_at(shape, ray.at(hit->t), hit->part, hit->element, point, normal);
+        const OnSurface on = surface_at(shape, ray.at(hit->t), hit->part, hit->element);
+        point = on.point, normal = on.normal;
         Vec3 facing = glm::dot(ray.dir, normal) < 0.0 ? normal : -normal;
         if (hit->part != Part::surface) ++tally.from_caps;
 

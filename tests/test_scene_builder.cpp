@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "generate_mesh.h"
 #include "scene/builder.h"
 #include "scene/load.h"
 #include "scene/parser.h"
@@ -326,14 +327,42 @@ TEST_CASE("builder: include depth is limited", "[builder]") {
 TEST_CASE("builder: build_scene reads includes through the callback", "[builder]") {
     syntax::File root = parse_text(std::string(kCamera) + "include \"x.scene\"", "dir/root.scene");
     std::vector<std::string> asked;
-    Scene s = build_scene(root, [&](const std::string& path, const SourceLoc&) {
-        asked.push_back(path);
-        return parse_text("sphere { center 0 0 0 radius 3 }", path);
-    });
+    Scene s = build_scene(
+        root,
+        [&](const std::string& path, const SourceLoc&) {
+            asked.push_back(path);
+            return parse_text("sphere { center 0 0 0 radius 3 }", path);
+        },
+        [](const std::string& path, const SourceLoc& loc) -> Mesh {
+            throw InputError(loc, "no mesh expected: " + path);
+        });
     REQUIRE(asked.size() == 1);
     CHECK(asked[0] == "dir/x.scene");
     REQUIRE(s.primitives.size() == 1);
     CHECK(s.primitives[0].loc.file == "dir/x.scene");
+}
+
+TEST_CASE("builder: build_scene reads meshes through the callback", "[builder]") {
+    syntax::File root = parse_text(std::string(kCamera) +
+                                       "mesh { file \"m/cube.stl\" }\n"
+                                       "mesh { file \"cube.off\" }",
+                                   "dir/root.scene");
+    std::vector<std::string> asked;
+    Scene s = build_scene(
+        root,
+        [](const std::string& path, const SourceLoc& loc) -> syntax::File {
+            throw InputError(loc, "no include expected: " + path);
+        },
+        [&](const std::string& path, const SourceLoc& loc) {
+            asked.push_back(path);
+            CHECK(loc.line == (asked.size() == 1 ? 2 : 3));
+            CHECK(loc.col == 13);
+            return make_cube_mesh(Vec3(0.0), Vec3(static_cast<double>(asked.size())));
+        });
+    CHECK(asked == std::vector<std::string>{"dir/m/cube.stl", "dir/cube.off"});
+    REQUIRE(s.meshes.size() == 2);
+    CHECK(s.meshes[1].mesh.positions.size() == 8);
+    CHECK(s.primitives.size() == 2);
 }
 
 TEST_CASE("load: file errors", "[builder]") {

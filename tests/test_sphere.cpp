@@ -156,7 +156,8 @@ TEST_CASE("sphere: surface_at re-projects the point and gives the outward normal
     Vec3 dir = glm::normalize(Vec3{2.0, -1.0, 2.0});
     Vec3 near_surface = kOffset.center + (kOffset.radius + 1e-7) * dir;
     Vec3 point, normal;
-    surface_at(kOffset, near_surface, Part::surface, point, normal);
+    const OnSurface on = surface_at(kOffset, near_surface, Part::surface);
+    point = on.point, normal = on.normal;
     CHECK_THAT(glm::length(normal), WithinAbs(1.0, kUnitLen));
     CHECK_THAT(glm::length(normal - dir), WithinAbs(0.0, kExact));
     CHECK_THAT(glm::length(point - kOffset.center), WithinAbs(kOffset.radius, kExact));
@@ -167,7 +168,8 @@ TEST_CASE("sphere: surface_at re-projects the point and gives the outward normal
         Ray ray{kOffset.center, Vec3{0.0, 0.0, -1.0}};
         auto hit = first_hit(kOffset, ray, Range::forward());
         REQUIRE(hit);
-        surface_at(kOffset, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on_hit = surface_at(kOffset, ray.at(hit->t), hit->part);
+        point = on_hit.point, normal = on_hit.normal;
         CHECK_THAT(glm::length(normal - Vec3{0.0, 0.0, -1.0}), WithinAbs(0.0, kExact));
     }
 }

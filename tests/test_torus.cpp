@@ -259,7 +259,8 @@ TEST_CASE("torus: surface_at gives the gradient's direction on the surface", "[t
         // A point a little off the surface, as a hit point with rounding would be.
         Vec3 off = p + 1e-9 * random_unit(rng);
         Vec3 point, normal;
-        surface_at(kTorus, off, Part::surface, point, normal);
+        const OnSurface on = surface_at(kTorus, off, Part::surface);
+        point = on.point, normal = on.normal;
         CHECK_THAT(glm::length(normal), WithinAbs(1.0, kExact));
         CHECK(glm::length(normal - n) < 1e-8);
         CHECK(glm::length(point - p) < 1e-8);

@@ -71,8 +71,10 @@ Agreement agree(const Shape& placed, const Shape& plain, const Vec3& centre, dou
         if (h1) {
             ++a.hits;
             Vec3 p1, n1, p2, n2;
-            surface_at(placed, ray.at(h1->t), h1->part, h1->element, p1, n1);
-            surface_at(plain, ray.at(h2->t), h2->part, h2->element, p2, n2);
+            const OnSurface on_p1 = surface_at(placed, ray.at(h1->t), h1->part, h1->element);
+            p1 = on_p1.point, n1 = on_p1.normal;
+            const OnSurface on_p2 = surface_at(plain, ray.at(h2->t), h2->part, h2->element);
+            p2 = on_p2.point, n2 = on_p2.normal;
             if (glm::length(p1 - p2) > tol || glm::length(n1 - n2) > kNormalAbs)
                 a.fail("surface_at differs", ray);
         }
@@ -175,7 +177,8 @@ TEST_CASE("transform: a sphere scaled by a, b, c is the ellipsoid", "[transform]
         }
         ++hits;
         Vec3 point, normal;
-        surface_at(e, ray.at(hit->t), hit->part, point, normal);
+        const OnSurface on = surface_at(e, ray.at(hit->t), hit->part);
+        point = on.point, normal = on.normal;
         Vec3 q = point - centre;
         // On the surface, and the normal is the gradient (x/a², y/b², z/c²), normalised.
         Vec3 u = q / axes;
@@ -233,7 +236,8 @@ TEST_CASE("transform: a mirror keeps the normals outward and entries entries", "
     CHECK_THAT(x[0].t, WithinAbs(3.0, kExact));
     CHECK(x[1].kind == CrossingKind::exit);
     Vec3 point, normal;
-    surface_at(mirrored, ray.at(x[0].t), x[0].part, point, normal);
+    const OnSurface on = surface_at(mirrored, ray.at(x[0].t), x[0].part);
+    point = on.point, normal = on.normal;
     CHECK(glm::length(normal - Vec3{-1, 0, 0}) <= kExact);
     CHECK(glm::length(point - Vec3{-2, 0, 0}) <= kExact);
 }

@@ -429,7 +429,8 @@ TEST_CASE("triangle: surface_at, bounds and area", "[triangle]") {
     Vec3 point, normal;
     // A point a little above the plane x + y + z = 1 is projected back onto it.
     Vec3 above = Vec3{1.0, 1.0, 1.0} / 3.0 + 0.1 * Vec3{1.0, 1.0, 1.0};
-    surface_at(t, above, Part::surface, point, normal);
+    const OnSurface on = surface_at(t, above, Part::surface);
+    point = on.point, normal = on.normal;
     CHECK_THAT(distance(normal, Vec3{1.0, 1.0, 1.0} / std::sqrt(3.0)), WithinAbs(0.0, kExact));
     CHECK_THAT(distance(point, Vec3{1.0, 1.0, 1.0} / 3.0), WithinAbs(0.0, kExact));
 
@@ -646,7 +647,8 @@ TEST_CASE("triangle mesh: the shape's BVH gives the plain loop's nearest hit", "
         CHECK(got->t == *best);
         // The element names the triangle that was hit, and shading finds its plane there.
         Vec3 point, normal;
-        surface_at(shape, ray.at(got->t), got->part, got->element, point, normal);
+        const OnSurface on = surface_at(shape, ray.at(got->t), got->part, got->element);
+        point = on.point, normal = on.normal;
         CHECK(glm::length(point - ray.at(got->t)) < 1e-12);
     }
     CHECK(hits > 1000);

@@ -80,8 +80,7 @@ inline constexpr int kRayPacket = 16;
 /// A mesh's triangles are cheap (they meet a packet of lines in SIMD lanes) and its tree is
 /// walked by packets: 1. The scene's primitives are quadrics with a square root, or whole
 /// meshes, and single rays walk its tree eight children at a time: a quarter, which splits
-/// more finely (SPD rings 6 % and balls 3 % faster; as the mesh tree's cost it made the mesh
-/// benchmark 25 % slower).
+/// more finely. For a mesh's tree that would split too finely for its cheap triangles.
 inline constexpr double kMeshTraversalCost = 1.0;
 inline constexpr double kSceneTraversalCost = 0.25;
 

@@ -3,9 +3,13 @@
 
 namespace strahl {
 
+std::string line_col(const SourceLoc& loc) {
+    return std::to_string(loc.line) + ":" + std::to_string(loc.col);
+}
+
 std::string to_string(const SourceLoc& loc) {
     if (!loc.valid()) return loc.file;
-    return loc.file + ":" + std::to_string(loc.line) + ":" + std::to_string(loc.col);
+    return loc.file + ":" + line_col(loc);
 }
 
 std::string InputError::diagnostic() const {

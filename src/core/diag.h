@@ -19,6 +19,8 @@ struct SourceLoc {
 
 /// "file:line:col" (or just "file" when there is no position), as GCC prints it.
 std::string to_string(const SourceLoc& loc);
+/// "line:col", for pointing at an earlier place in the same file.
+std::string line_col(const SourceLoc& loc);
 
 /// Bad input: a scene file, a mesh, a flag value. Exit code 2.
 class InputError : public std::runtime_error {

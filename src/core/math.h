@@ -20,11 +20,12 @@ inline double max_abs_component(const Vec3& v) {
 
 /// v / |v| for a finite non-zero v of any length. glm::normalize squares the components, and
 /// below 1.5e-154 the squares underflow to 0 (a camera 'up 0 1e-200 0' would make every ray NaN),
-/// so a vector that short is first divided by its largest component; a longer one keeps
-/// glm::normalize's bits.
+/// so a vector shorter than kUnderflowLength is first divided by its largest component; a
+/// longer one keeps glm::normalize's bits.
+inline constexpr double kUnderflowLength = 1e-150;
 inline Vec3 normalized(const Vec3& v) {
     const double m = max_abs_component(v);
-    return m >= 1e-150 ? glm::normalize(v) : glm::normalize(v / m);
+    return m >= kUnderflowLength ? glm::normalize(v) : glm::normalize(v / m);
 }
 
 inline bool is_finite(const Vec3& v) {

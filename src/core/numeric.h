@@ -118,4 +118,24 @@ inline bool solve_centered_quadric(const V& o, const V& d, double radius, Quadri
     return true;
 }
 
+/// A size that is never zero, to divide by: the floor of a degenerate shape's size (a cone
+/// with both radii 0) and of the ray figure's window, where a true size of 0 would give a NaN.
+/// Any real size is far larger; it only keeps 0 out of the denominator.
+inline constexpr double kNonZeroSize = 1e-300;
+
+/// A fitted volume view keeps a window of at least this fraction of the solids' size (a half
+/// diagonal, or the angle a central view sees it under) in each direction: a flat solid (a disc
+/// seen edge on) still needs a window with some height for its rays to be cast.
+inline constexpr double kFlatWindowRel = 1e-3;
+
+/// Volume mode says the solids overlap where the union's volume and the sum of the solids differ
+/// by more than three standard errors and by more than this fraction of the volume: the two
+/// sums round differently, by far less than this, even where the error bar is 0 (one lattice
+/// of a box along the axes).
+inline constexpr double kOverlapNoteRel = 1e-9;
+
+/// The radius a mesh is framed with when it has no extent (all its vertices at one point), so
+/// the camera stands somewhere other than on the point.
+inline constexpr double kPointMeshRadius = 1e-9;
+
 }  // namespace strahl

@@ -9,6 +9,7 @@
 #include <map>
 #include <vector>
 
+#include "core/numeric.h"
 #include "explain/explanation.h"
 #include "explain/number_text.h"
 #include "intersect/queries.h"
@@ -291,7 +292,7 @@ double view_panel(Out out, const Scene& scene, const Bvh& bvh, const RayPath& pa
     Vec3 a = ray.origin, b = ray.at(l.t_end);
     double u0 = std::min(a[u], b[u]), u1 = std::max(a[u], b[u]);
     double v0 = std::min(a[v], b[v]), v1 = std::max(a[v], b[v]);
-    double size = std::max({u1 - u0, v1 - v0, 1e-300});
+    double size = std::max({u1 - u0, v1 - v0, kNonZeroSize});
     double pad = 0.3 * size;
     u0 -= pad, u1 += pad, v0 -= pad, v1 += pad;
     auto widen = [](double& lo, double& hi, double want) {

@@ -3,9 +3,11 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 
 #include "core/math.h"
 #include "geometry/hit.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -28,15 +30,16 @@ inline AxialPoint axial_point(const Vec3& base, const Vec3& axis, const Vec3& p)
 }
 
 /// For a hit on a cap: the point moved exactly onto the cap's plane and the cap's outward
-/// normal (-axis at the base, +axis at the top). Returns false for Part::surface.
-inline bool cap_surface(const Vec3& base, const Vec3& axis, double height, const Vec3& p, Part part,
-                        Vec3& point, Vec3& normal) {
-    if (part == Part::surface) return false;
+/// normal (-axis at the base, +axis at the top); nothing for Part::surface.
+inline std::optional<OnSurface> cap_surface(const Vec3& base, const Vec3& axis, double height,
+                                            const Vec3& p, Part part) {
+    if (part == Part::surface) return std::nullopt;
     double h = glm::dot(p - base, axis);
     bool top = part == Part::cap_top;
-    normal = top ? axis : -axis;
-    point = p - (top ? h - height : h) * axis;
-    return true;
+    OnSurface at;
+    at.normal = top ? axis : -axis;
+    at.point = p - (top ? h - height : h) * axis;
+    return at;
 }
 
 }  // namespace strahl

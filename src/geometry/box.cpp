@@ -60,7 +60,8 @@ void crossings(const Box& b, const Ray& line, CrossingList& out) {
     if (box_chord(b, line, chord)) append_chord(chord, out);
 }
 
-void surface_at(const Box& b, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
+OnSurface surface_at(const Box& b, const Vec3& p, Part part) {
+    OnSurface at;
     int axis = 0;
     bool high = false;
     int face = static_cast<int>(part) - static_cast<int>(Part::face_x_lo);
@@ -77,10 +78,11 @@ void surface_at(const Box& b, const Vec3& p, Part part, Vec3& point, Vec3& norma
             }
         }
     }
-    point = glm::clamp(p, b.lo, b.hi);
-    point[axis] = high ? b.hi[axis] : b.lo[axis];
-    normal = Vec3{0.0};
-    normal[axis] = high ? 1.0 : -1.0;
+    at.point = glm::clamp(p, b.lo, b.hi);
+    at.point[axis] = high ? b.hi[axis] : b.lo[axis];
+    at.normal = Vec3{0.0};
+    at.normal[axis] = high ? 1.0 : -1.0;
+    return at;
 }
 
 Bounds bounds(const Box& b) {

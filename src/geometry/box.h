@@ -8,6 +8,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -23,7 +24,7 @@ std::optional<Hit> first_hit(const Box& b, const Ray& ray, Range range);
 void crossings(const Box& b, const Ray& line, CrossingList& out);
 /// The point moved onto the face `part` names (the nearest face for Part::surface), and that
 /// face's outward normal.
-void surface_at(const Box& b, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Box& b, const Vec3& p, Part part);
 Bounds bounds(const Box& b);
 
 }  // namespace strahl

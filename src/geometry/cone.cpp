@@ -34,7 +34,7 @@ Frame frame(const Cone& cone, const Ray& ray) {
 }
 
 double size_of(const Cone& c) {
-    return std::max({c.base_radius, c.top_radius, 1e-300});
+    return std::max({c.base_radius, c.top_radius, kNonZeroSize});
 }
 
 /// The roots of q, stable form; false if q has none. A root pair closer than kTouchRel of the
@@ -204,21 +204,21 @@ void crossings(const Cone& c, const Ray& line, CrossingList& out) {
     for (double t_near : {r.t0, r.t1}) {
         if (!within_height(c, f, t_near)) continue;
         const double t = t_near + s;
-        Vec3 point, normal;
-        surface_at(c, line.at(t), Part::surface, point, normal);
-        bool entering = glm::dot(line.dir, normal) < 0.0;
+        bool entering = glm::dot(line.dir, surface_at(c, line.at(t), Part::surface).normal) < 0.0;
         out.push_back({t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
         if (r.t0 == r.t1) break;  // the linear case has one root
     }
 }
 
-void surface_at(const Cone& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    if (cap_surface(c.base, c.axis, c.height, p, part, point, normal)) return;
+OnSurface surface_at(const Cone& c, const Vec3& p, Part part) {
+    if (auto cap = cap_surface(c.base, c.axis, c.height, p, part)) return *cap;
+    OnSurface at;
     AxialPoint a = axial_point(c.base, c.axis, p);
     double r = c.base_radius + c.slope * a.h;
     // The gradient of |p⊥|² - r(h)²: radially out, tilted by the slope.
-    normal = glm::normalize(a.out - c.slope * c.axis);
-    point = c.base + a.h * c.axis + std::max(0.0, r) * a.out;
+    at.normal = glm::normalize(a.out - c.slope * c.axis);
+    at.point = c.base + a.h * c.axis + std::max(0.0, r) * a.out;
+    return at;
 }
 
 Bounds bounds(const Cone& c) {

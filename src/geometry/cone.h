@@ -9,6 +9,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -30,7 +31,7 @@ Cone make_cone(const Vec3& base, double base_radius, const Vec3& top, double top
 
 std::optional<Hit> first_hit(const Cone& c, const Ray& ray, Range range);
 void crossings(const Cone& c, const Ray& line, CrossingList& out);
-void surface_at(const Cone& c, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Cone& c, const Vec3& p, Part part);
 Bounds bounds(const Cone& c);
 
 }  // namespace strahl

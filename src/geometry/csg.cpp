@@ -204,21 +204,20 @@ void crossings(const Csg& csg, const Ray& line, CrossingList& out) {
     });
 }
 
-void surface_at(const Csg& csg, const Vec3& p, Part part, int leaf, Vec3& point, Vec3& normal) {
+OnSurface surface_at(const Csg& csg, const Vec3& p, Part part, int leaf) {
     const CsgTree& tree = *csg.tree;
     if (leaf < 0 || static_cast<size_t>(leaf) >= tree.leaves.size()) {
         // No leaf given: the nearest surface, each leaf asked without a part.
         double best = kInfinity;
         for (size_t i = 0; i < tree.leaves.size(); ++i) {
-            Vec3 q, n;
-            surface_at(tree.leaves[i], p, Part::surface, -1, q, n);
-            double d = glm::length(q - p);
+            double d = glm::length(surface_at(tree.leaves[i], p, Part::surface, -1).point - p);
             if (d < best) best = d, leaf = static_cast<int>(i);
         }
         part = Part::surface;
     }
-    surface_at(tree.leaves[static_cast<size_t>(leaf)], p, part, -1, point, normal);
-    if (tree.flipped[static_cast<size_t>(leaf)]) normal = -normal;
+    OnSurface at = surface_at(tree.leaves[static_cast<size_t>(leaf)], p, part, -1);
+    if (tree.flipped[static_cast<size_t>(leaf)]) at.normal = -at.normal;
+    return at;
 }
 
 Bounds bounds(const Csg& csg) {

@@ -12,6 +12,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 #include "geometry/shape_fwd.h"
 
 namespace strahl {
@@ -62,7 +63,7 @@ std::optional<Hit> first_hit(const Csg& csg, const Ray& ray, Range range);
 void crossings(const Csg& csg, const Ray& line, CrossingList& out);
 /// The surface of leaf `leaf` at p; its normal turned round for a subtracted leaf, so it points
 /// out of the result. Without a leaf (-1), the leaf whose surface lies nearest p.
-void surface_at(const Csg& csg, const Vec3& p, Part part, int leaf, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Csg& csg, const Vec3& p, Part part, int leaf);
 /// Union: the children's boxes merged; intersection: their overlap; difference: the first's.
 Bounds bounds(const Csg& csg);
 

@@ -147,11 +147,13 @@ void crossings(const Cylinder& c, const Ray& line, CrossingList& out) {
         out.push_back({chord.t_out, CrossingKind::exit, Part::surface});
 }
 
-void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    if (cap_surface(c.base, c.axis, c.height, p, part, point, normal)) return;
+OnSurface surface_at(const Cylinder& c, const Vec3& p, Part part) {
+    if (auto cap = cap_surface(c.base, c.axis, c.height, p, part)) return *cap;
+    OnSurface at;
     AxialPoint a = axial_point(c.base, c.axis, p);
-    normal = a.out;
-    point = c.base + a.h * c.axis + c.radius * a.out;
+    at.normal = a.out;
+    at.point = c.base + a.h * c.axis + c.radius * a.out;
+    return at;
 }
 
 Bounds bounds(const Cylinder& c) {

@@ -8,6 +8,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -28,7 +29,7 @@ Cylinder make_cylinder(const Vec3& base, const Vec3& top, double radius, Cylinde
 
 std::optional<Hit> first_hit(const Cylinder& c, const Ray& ray, Range range);
 void crossings(const Cylinder& c, const Ray& line, CrossingList& out);
-void surface_at(const Cylinder& c, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Cylinder& c, const Vec3& p, Part part);
 /// For CylinderKind::infinite: infinite but along the world axes its axis does not move on.
 Bounds bounds(const Cylinder& c);
 /// The box of the part of a finite cylinder between heights h_lo and h_hi along its axis

@@ -43,9 +43,11 @@ void crossings(const Plane& pl, const Ray& line, CrossingList& out) {
     }
 }
 
-void surface_at(const Plane& pl, const Vec3& p, Part, Vec3& point, Vec3& normal) {
-    normal = pl.normal;
-    point = p - glm::dot(p - pl.point, pl.normal) * pl.normal;
+OnSurface surface_at(const Plane& pl, const Vec3& p, Part) {
+    OnSurface at;
+    at.normal = pl.normal;
+    at.point = p - glm::dot(p - pl.point, pl.normal) * pl.normal;
+    return at;
 }
 
 Bounds bounds(const Plane& pl) {

@@ -8,6 +8,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -18,7 +19,7 @@ struct Plane {
 
 std::optional<Hit> first_hit(const Plane& pl, const Ray& ray, Range range);
 void crossings(const Plane& pl, const Ray& line, CrossingList& out);
-void surface_at(const Plane& pl, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Plane& pl, const Vec3& p, Part part);
 /// The half-space's box: infinite, but for one finite side where the normal is along an axis.
 Bounds bounds(const Plane& pl);
 

@@ -136,9 +136,11 @@ void crossings(const Polygon& poly, const Ray& line, CrossingList& out) {
     out.push_back({*t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
 }
 
-void surface_at(const Polygon& poly, const Vec3& p, Part, Vec3& point, Vec3& normal) {
-    normal = poly.normal;
-    point = p - glm::dot(p - poly.vertices[0], poly.normal) * poly.normal;
+OnSurface surface_at(const Polygon& poly, const Vec3& p, Part) {
+    OnSurface at;
+    at.normal = poly.normal;
+    at.point = p - glm::dot(p - poly.vertices[0], poly.normal) * poly.normal;
+    return at;
 }
 
 Bounds bounds(const Polygon& poly) {

@@ -11,6 +11,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -34,7 +35,7 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Vec3>& vertices);
 
 std::optional<Hit> first_hit(const Polygon& poly, const Ray& ray, Range range);
 void crossings(const Polygon& poly, const Ray& line, CrossingList& out);
-void surface_at(const Polygon& poly, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Polygon& poly, const Vec3& p, Part part);
 Bounds bounds(const Polygon& poly);
 
 }  // namespace strahl

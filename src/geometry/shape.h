@@ -34,24 +34,23 @@ inline void crossings(const Shape& shape, const Ray& line, CrossingList& out) {
 /// The point moved onto the surface, and the outward unit normal there. `element` is the hit's
 /// or crossing's Hit::element: the CSG leaf or mesh triangle it lies on (other shapes ignore
 /// it).
-inline void surface_at(const Shape& shape, const Vec3& p, Part part, int element, Vec3& point,
-                       Vec3& normal) {
-    std::visit(
+inline OnSurface surface_at(const Shape& shape, const Vec3& p, Part part, int element) {
+    return std::visit(
         [&](const auto& s) {
             using T = std::decay_t<decltype(s)>;
             if constexpr (std::is_same_v<T, Csg> || std::is_same_v<T, Transformed> ||
                           std::is_same_v<T, TriangleMesh>)
-                surface_at(s, p, part, element, point, normal);
+                return surface_at(s, p, part, element);
             else
-                surface_at(s, p, part, point, normal);
+                return surface_at(s, p, part);
         },
         shape);
 }
 
 /// The same without an element: exact for every shape but CSG and meshes, where the nearest
 /// leaf or triangle is taken.
-inline void surface_at(const Shape& shape, const Vec3& p, Part part, Vec3& point, Vec3& normal) {
-    surface_at(shape, p, part, -1, point, normal);
+inline OnSurface surface_at(const Shape& shape, const Vec3& p, Part part) {
+    return surface_at(shape, p, part, -1);
 }
 
 inline Bounds bounds(const Shape& shape) {

@@ -30,13 +30,15 @@ void crossings(const Sphere& s, const Ray& line, CrossingList& out) {
     out.push_back({r.t_mid + r.half, CrossingKind::exit, Part::surface});
 }
 
-void surface_at(const Sphere& s, const Vec3& p, Part, Vec3& point, Vec3& normal) {
+OnSurface surface_at(const Sphere& s, const Vec3& p, Part) {
+    OnSurface at;
     Vec3 radial = p - s.center;
     double len = glm::length(radial);
-    normal = len > 0.0 ? radial / len : Vec3{0.0, 0.0, 1.0};
-    // Reprojecting onto the sphere makes the point's error relative to its own magnitude,
+    at.normal = len > 0.0 ? radial / len : Vec3{0.0, 0.0, 1.0};
+    // Reprojecting onto the sphere makes the at.point's error relative to its own magnitude,
     // which is what the scale-relative ray offset assumes.
-    point = s.center + s.radius * normal;
+    at.point = s.center + s.radius * at.normal;
+    return at;
 }
 
 Bounds bounds(const Sphere& s) {

@@ -7,6 +7,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -18,7 +19,7 @@ struct Sphere {
 std::optional<Hit> first_hit(const Sphere& s, const Ray& ray, Range range);
 void crossings(const Sphere& s, const Ray& line, CrossingList& out);
 /// The hit point moved exactly onto the surface, and the outward unit normal there.
-void surface_at(const Sphere& s, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Sphere& s, const Vec3& p, Part part);
 Bounds bounds(const Sphere& s);
 
 }  // namespace strahl

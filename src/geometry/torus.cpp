@@ -80,15 +80,17 @@ void crossings(const Torus& t, const Ray& line, CrossingList& out) {
     out.insert(out.end(), x.x.begin(), x.x.begin() + x.count);
 }
 
-void surface_at(const Torus& t, const Vec3& p, Part, Vec3& point, Vec3& normal) {
-    // The gradient points from the nearest point of the tube's middle circle to p.
+OnSurface surface_at(const Torus& t, const Vec3& p, Part) {
+    OnSurface at;
+    // The gradient points from the nearest at.point of the tube's middle circle to p.
     AxialPoint a = axial_point(t.center, t.axis, p);
     Vec3 ring = t.center + t.major * a.out;
     Vec3 off = p - ring;
     double len = glm::length(off);
-    normal = len > 0.0 ? off / len : a.out;
-    // Reprojected onto the tube, so the point's error is relative to its own magnitude.
-    point = ring + t.minor * normal;
+    at.normal = len > 0.0 ? off / len : a.out;
+    // Reprojected onto the tube, so the at.point's error is relative to its own magnitude.
+    at.point = ring + t.minor * at.normal;
+    return at;
 }
 
 Bounds bounds(const Torus& t) {

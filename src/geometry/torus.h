@@ -8,6 +8,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -23,7 +24,7 @@ std::optional<Hit> first_hit(const Torus& t, const Ray& ray, Range range);
 void crossings(const Torus& t, const Ray& line, CrossingList& out);
 /// The point moved onto the surface, and the outward normal there (the direction of the
 /// implicit function's gradient, taken from the middle of the tube).
-void surface_at(const Torus& t, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Torus& t, const Vec3& p, Part part);
 Bounds bounds(const Torus& t);
 
 }  // namespace strahl

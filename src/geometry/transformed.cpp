@@ -31,13 +31,13 @@ void crossings(const Transformed& t, const Ray& line, CrossingList& out) {
     crossings(*t.shape, to_local(t, line), out);
 }
 
-void surface_at(const Transformed& t, const Vec3& p, Part part, int leaf, Vec3& point,
-                Vec3& normal) {
-    Vec3 local_point, local_normal;
-    surface_at(*t.shape, t.to_local.point(p), part, leaf, local_point, local_normal);
-    point = to_world(t).point(local_point);
+OnSurface surface_at(const Transformed& t, const Vec3& p, Part part, int leaf) {
+    const OnSurface local = surface_at(*t.shape, t.to_local.point(p), part, leaf);
+    OnSurface at;
+    at.point = to_world(t).point(local.point);
     // Tangents map by to_world's linear part L⁻¹; n·L·(L⁻¹v) = 0 keeps Lᵀn normal to them.
-    normal = glm::normalize(glm::transpose(t.to_local.linear) * local_normal);
+    at.normal = glm::normalize(glm::transpose(t.to_local.linear) * local.normal);
+    return at;
 }
 
 Bounds bounds(const Transformed& t) {

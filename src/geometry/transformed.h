@@ -12,6 +12,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 #include "geometry/shape_fwd.h"
 
 namespace strahl {
@@ -41,8 +42,7 @@ void crossings(const Transformed& t, const Ray& line, CrossingList& out);
 /// The shape's surface point mapped to the world, and its normal by the inverse transpose,
 /// renormalised (outward under any invertible map, mirrors included). `leaf` is passed on to a
 /// Csg inside.
-void surface_at(const Transformed& t, const Vec3& p, Part part, int leaf, Vec3& point,
-                Vec3& normal);
+OnSurface surface_at(const Transformed& t, const Vec3& p, Part part, int leaf);
 /// The world box around the shape's box's eight corners; unbounded stays unbounded.
 Bounds bounds(const Transformed& t);
 

@@ -67,9 +67,11 @@ void crossings(const Triangle& tri, const Ray& line, CrossingList& out) {
     out.push_back({h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface});
 }
 
-void surface_at(const Triangle& tri, const Vec3& p, Part, Vec3& point, Vec3& normal) {
-    normal = geometric_normal(tri);
-    point = p - glm::dot(p - tri.v0, normal) * normal;
+OnSurface surface_at(const Triangle& tri, const Vec3& p, Part) {
+    OnSurface at;
+    at.normal = geometric_normal(tri);
+    at.point = p - glm::dot(p - tri.v0, at.normal) * at.normal;
+    return at;
 }
 
 Vec3 shading_normal(const Triangle& tri, const Vec3& p) {

@@ -9,6 +9,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 
 namespace strahl {
 
@@ -43,7 +44,7 @@ std::optional<TriangleHit> intersect(const ShearedRay& ray, const Vec3& v0, cons
 std::optional<Hit> first_hit(const Triangle& tri, const Ray& ray, Range range);
 void crossings(const Triangle& tri, const Ray& line, CrossingList& out);
 /// The point projected onto the triangle's plane and the geometric unit normal (v1-v0)×(v2-v0).
-void surface_at(const Triangle& tri, const Vec3& p, Part part, Vec3& point, Vec3& normal);
+OnSurface surface_at(const Triangle& tri, const Vec3& p, Part part);
 /// The interpolated vertex normal at p (or the geometric normal without vertex normals).
 Vec3 shading_normal(const Triangle& tri, const Vec3& p);
 Bounds bounds(const Triangle& tri);

@@ -137,8 +137,7 @@ int nearest_triangle(const MeshGeometry& g, const Vec3& p) {
     double best_d = kInfinity;
     for (size_t k = 0; k < g.corners.size(); ++k) {
         Triangle tri{g.corners[k][0], g.corners[k][1], g.corners[k][2]};
-        Vec3 q, n;
-        surface_at(tri, p, Part::surface, q, n);
+        const auto [q, n] = surface_at(tri, p, Part::surface);
         // The distance to the plane, plus how far the foot lies outside the triangle.
         Vec3 e0 = tri.v1 - tri.v0, e1 = tri.v2 - tri.v1, e2 = tri.v0 - tri.v2;
         double outside = 0.0;
@@ -152,11 +151,10 @@ int nearest_triangle(const MeshGeometry& g, const Vec3& p) {
 
 }  // namespace
 
-void surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element, Vec3& point,
-                Vec3& normal) {
+OnSurface surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element) {
     if (element < 0 || static_cast<size_t>(element) >= mesh.geometry->corners.size())
         element = nearest_triangle(*mesh.geometry, p);
-    surface_at(triangle_of(mesh, element), p, part, point, normal);
+    return surface_at(triangle_of(mesh, element), p, part);
 }
 
 Vec3 shading_normal(const TriangleMesh& mesh, const Vec3& p, int element) {

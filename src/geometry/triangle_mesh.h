@@ -15,6 +15,7 @@
 #include "core/range.h"
 #include "core/ray.h"
 #include "geometry/crossing.h"
+#include "geometry/on_surface.h"
 #include "geometry/triangle.h"
 
 namespace strahl {
@@ -56,8 +57,7 @@ void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lin
                CrossingList* const* out);
 /// The point projected onto triangle `element`'s plane and its geometric unit normal. Without
 /// a triangle (-1), the nearest one is searched for (the ray explainer's crossings).
-void surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element, Vec3& point,
-                Vec3& normal);
+OnSurface surface_at(const TriangleMesh& mesh, const Vec3& p, Part part, int element);
 /// The interpolated corner normal of triangle `element` at p, or its geometric normal.
 Vec3 shading_normal(const TriangleMesh& mesh, const Vec3& p, int element);
 Bounds bounds(const TriangleMesh& mesh);

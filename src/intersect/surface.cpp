@@ -8,7 +8,9 @@ SurfacePoint surface_point(const Scene& scene, const Ray& ray, const Hit& hit) {
     SurfacePoint sp;
     sp.prim = hit.prim;
     sp.material = prim.material;
-    surface_at(prim.shape, ray.at(hit.t), hit.part, hit.element, sp.point, sp.normal);
+    const OnSurface at = surface_at(prim.shape, ray.at(hit.t), hit.part, hit.element);
+    sp.point = at.point;
+    sp.normal = at.normal;
     // RTIOW's set_face_normal: settle inside/outside once, here, for shading and refraction.
     sp.front_face = glm::dot(ray.dir, sp.normal) < 0.0;
     sp.facing = sp.front_face ? sp.normal : -sp.normal;

@@ -20,8 +20,8 @@ inline constexpr std::size_t kShadowCacheEntries = std::size_t{1} << 14;
 /// One thread's view of a render. `occluders` is the shadow cache (Haines and Greenberg's
 /// light buffer in its simplest form): for each light and each primitive a shadow ray leaves,
 /// the opaque primitive that last blocked such a ray, tried before the BVH walk. Rays leaving
-/// the same object toward the same light are mostly blocked by the same neighbour (SPD rings
-/// renders 4.5 % faster, balls 3 %, than with one entry per light and depth). The pairs share
+/// the same object toward the same light are mostly blocked by the same neighbour, which one
+/// entry per light and depth would forget each time the ray tree moves on. The pairs share
 /// kShadowCacheEntries slots, so a large scene's pairs overwrite each other; an opaque blocker
 /// gives 0 whichever one is found, so the image does not change.
 struct TraceContext {

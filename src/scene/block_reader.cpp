@@ -119,10 +119,6 @@ std::string quote(std::string_view s) {
     return result;
 }
 
-std::string line_col(const SourceLoc& loc) {
-    return std::to_string(loc.line) + ":" + std::to_string(loc.col);
-}
-
 std::optional<Vec3> unit(Vec3 v) {
     double m = max_abs_component(v);
     if (!(m > 0.0)) return std::nullopt;

@@ -35,8 +35,6 @@ ValueRange above_and_at_most(double lo, double hi);  ///< (lo, hi]
 
 /// A name as messages quote it: 'radius'.
 std::string quote(std::string_view s);
-/// "line:col", for pointing at an earlier item of the same file.
-std::string line_col(const SourceLoc& loc);
 
 /// A number for messages: whole numbers as integers, the rest in the shortest form that reads
 /// back exactly.

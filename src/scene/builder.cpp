@@ -9,7 +9,6 @@
 
 #include "core/limits.h"
 #include "core/numeric.h"
-#include "mesh/read_mesh.h"
 #include "scene/block_reader.h"
 #include "scene/mesh_import.h"
 #include "scene/schema.h"
@@ -24,8 +23,7 @@ namespace fs = std::filesystem;
 
 /// "line:col" of an earlier definition, with the file name when it lives in another file.
 std::string where(const SourceLoc& first, const SourceLoc& here) {
-    std::string lc = std::to_string(first.line) + ":" + std::to_string(first.col);
-    return first.file == here.file ? lc : first.file + ":" + lc;
+    return first.file == here.file ? line_col(first) : to_string(first);
 }
 
 /// For statements a scene has at most one of: remembers where the first was, throws at a second.
@@ -55,6 +53,7 @@ struct OpenFile {
 
 struct Builder {
     const IncludeReader& read_include;
+    const MeshReader& read_mesh_file;
     Scene scene;
     std::vector<OpenFile> open_files;  ///< the include stack, root first
     std::optional<SourceLoc> image_at, camera_at, ambient_at;
@@ -289,16 +288,12 @@ void Builder::mesh(const syntax::Block& b, const syntax::File& f) {
         throw InputError(
             file.loc,
             "'" + file.text + "' is not a mesh file strahl reads: .obj, .stl, .ply or .off");
-    std::error_code ec;
-    if (!fs::is_regular_file(path, ec))
-        throw InputError(file.loc, "cannot open mesh file '" + path + "': " +
-                                       (fs::exists(path, ec) ? "not a regular file"
-                                                             : "No such file or directory"));
+    Mesh mesh = read_mesh_file(path, file.loc);
     if (r.has("smooth")) placement.smooth_degrees = r.number("smooth", 30.0, between(0.0, 180.0));
     placement.to_world = read_transform(r);
     placement.material = shape_material(r, f);
     r.finish();
-    add_mesh(scene, read_mesh(path), placement);
+    add_mesh(scene, std::move(mesh), placement);
 }
 
 /// The material index for a shape: 0 (the default) if none is given, a new anonymous material
@@ -372,8 +367,8 @@ void Builder::include(const syntax::Param& p, const syntax::File& f) {
 }  // namespace
 
 Scene build_scene(const syntax::File& root, const IncludeReader& read_include,
-                  std::vector<std::string>* warnings) {
-    Builder b{read_include, {}, {}, {}, {}, {}, {}, {}};
+                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings) {
+    Builder b{read_include, read_mesh_file, {}, {}, {}, {}, {}, {}, {}};
     b.scene.source = root.name;
     b.scene.materials.push_back(default_material());
     b.material_ids.emplace(b.scene.materials[0].name, 0);

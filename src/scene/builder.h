@@ -1,6 +1,7 @@
 // The builder: syntax tree in, plain Scene out. It applies the schemas, defaults and ranges of
 // docs/scene-format.md, resolves material names and follows includes. It reads no files itself:
-// included files come through a callback, so tests can build scenes without touching the disk.
+// included files and meshes come through callbacks (scene/load.h passes the readers), so tests
+// can build scenes without touching the disk.
 #pragma once
 
 #include <functional>
@@ -17,9 +18,13 @@ namespace strahl {
 using IncludeReader =
     std::function<syntax::File(const std::string& path, const SourceLoc& include_loc)>;
 
+/// Reads the mesh file at `path` (already resolved against the scene file's directory). Throws
+/// InputError positioned at `file_loc`, the file name in the scene, if it cannot be opened.
+using MeshReader = std::function<Mesh(const std::string& path, const SourceLoc& file_loc)>;
+
 /// Builds the Scene described by `root`. Throws InputError at the first problem. Warnings
 /// ("file:line:col: warning: ...") are appended to *warnings when it is not null.
 Scene build_scene(const syntax::File& root, const IncludeReader& read_include,
-                  std::vector<std::string>* warnings = nullptr);
+                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings = nullptr);
 
 }  // namespace strahl

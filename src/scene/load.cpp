@@ -3,15 +3,14 @@
 
 #include <fmt/core.h>
 
-#include <cerrno>
-#include <cstdio>
 #include <filesystem>
-#include <memory>
 #include <optional>
 #include <system_error>
 
 #include "core/file_extension.h"
 #include "core/limits.h"
+#include "core/read_file.h"
+#include "mesh/read_mesh.h"
 #include "scene/builder.h"
 #include "scene/mesh_import.h"
 #include "scene/nff_reader.h"
@@ -29,36 +28,16 @@ enum class Format { native, nff };
 
 /// The whole file, or nothing with `reason` set to the system's explanation.
 std::optional<std::string> read_file(const std::string& path, std::string& reason) {
-    std::error_code ec;
-    fs::file_status status = fs::status(path, ec);
-    if (fs::is_directory(status)) {
-        reason = std::make_error_code(std::errc::is_a_directory).message();
-        return std::nullopt;
+    FileContents file = read_whole_file(path, limits::kMaxSceneFileBytes);
+    switch (file.status) {
+        case FileContents::Status::read: return std::move(file.bytes);
+        case FileContents::Status::too_large:
+            reason = fmt::format("larger than the limit of {} bytes", limits::kMaxSceneFileBytes);
+            return std::nullopt;
+        case FileContents::Status::failed: break;
     }
-    // A pipe would block fopen until a writer comes, a device like /dev/zero never ends.
-    if (fs::exists(status) && !fs::is_regular_file(status)) {
-        reason = "not a regular file (a device, pipe or socket)";
-        return std::nullopt;
-    }
-    if (fs::exists(status) && fs::file_size(path, ec) > limits::kMaxSceneFileBytes) {
-        reason = fmt::format("larger than the limit of {} bytes", limits::kMaxSceneFileBytes);
-        return std::nullopt;
-    }
-    errno = 0;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) {
-        reason = std::generic_category().message(errno != 0 ? errno : ENOENT);
-        return std::nullopt;
-    }
-    std::string text;
-    char buf[1 << 16];
-    size_t n = 0;
-    while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) text.append(buf, n);
-    if (std::ferror(f.get())) {
-        reason = std::generic_category().message(errno != 0 ? errno : EIO);
-        return std::nullopt;
-    }
-    return text;
+    reason = file.reason;
+    return std::nullopt;
 }
 
 /// The reader a file's extension asks for (case-insensitive).
@@ -81,11 +60,22 @@ syntax::File read_include(const std::string& path, const SourceLoc& include_loc)
     return parse_text(*text, path);
 }
 
+/// A mesh a scene file names: checked to be a file first, so that a missing one is reported at
+/// its name in the scene.
+Mesh read_scene_mesh(const std::string& path, const SourceLoc& file_loc) {
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+        throw InputError(file_loc, "cannot open mesh file '" + path + "': " +
+                                       (fs::exists(path, ec) ? "not a regular file"
+                                                             : "No such file or directory"));
+    return read_mesh(path);
+}
+
 Scene build(Format format, std::string_view text, const std::string& name,
             std::vector<std::string>* warnings, bool camera_required) {
-    Scene scene = format == Format::nff
-                      ? read_nff(text, name, warnings, camera_required)
-                      : build_scene(parse_text(text, name), read_include, warnings);
+    Scene scene = format == Format::nff ? read_nff(text, name, warnings, camera_required)
+                                        : build_scene(parse_text(text, name), read_include,
+                                                      read_scene_mesh, warnings);
     if (camera_required && !scene.has_camera)
         throw InputError(SourceLoc{name, 1, 1},
                          "scene has no camera: add a 'perspective { ... }' or "

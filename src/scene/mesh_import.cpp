@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "core/file_extension.h"
+#include "core/numeric.h"
 #include "mesh/read_mesh.h"
 #include "mesh/weld.h"
 
@@ -124,7 +125,7 @@ Scene scene_from_mesh_file(const std::string& path) {
     Bounds box;
     for (const Vec3& p : scene.meshes.back().mesh.positions) box.expand(p);
     Vec3 centre = box.empty() ? Vec3{0.0} : box.center();
-    double radius = box.empty() ? 1.0 : std::max(0.5 * glm::length(box.extent()), 1e-9);
+    double radius = box.empty() ? 1.0 : std::max(0.5 * glm::length(box.extent()), kPointMeshRadius);
     Vec3 from = glm::normalize(Vec3{0.55, 0.45, -1.0});
     scene.camera.projection = Projection::perspective;
     scene.camera.fov = 40.0;

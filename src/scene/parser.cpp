@@ -11,10 +11,6 @@ namespace strahl {
 
 namespace {
 
-std::string line_col(const SourceLoc& loc) {
-    return std::to_string(loc.line) + ":" + std::to_string(loc.col);
-}
-
 class Parser {
 public:
     explicit Parser(const std::vector<Token>& tokens) : tokens_(tokens) {}

@@ -60,7 +60,7 @@ bool is_shape(std::string_view name);
 bool is_parameter_anywhere(std::string_view name);
 
 /// A note to add to the "unknown statement" error for a name that is not a statement but looks
-/// meant as one: a planned feature (meshes), or a transform step outside its shape.
+/// meant as one: a transform step outside its shape.
 std::optional<std::string> statement_note(std::string_view name);
 
 /// How an expectation reads in messages: "a number", "3 numbers (x y z)", ...

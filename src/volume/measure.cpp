@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "core/diag.h"
+#include "core/numeric.h"
 #include "core/parallel.h"
 #include "intersect/scene_bvh.h"
 #include "mesh/mesh_analysis.h"
@@ -475,7 +476,7 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
     // Where the union and the winding integral part, solids overlap.
     if (req.rule == InsideRule::winding &&
         std::abs(report.signed_volume - report.volume) >
-            std::max(3.0 * report.std_error, 1e-9 * std::abs(report.volume)))
+            std::max(3.0 * report.std_error, kOverlapNoteRel * std::abs(report.volume)))
         report.notes.push_back(fmt::format(
             "the solids overlap: counted once the volume is {:.9g}, the sum of the solids (what "
             "the divergence theorem gives a mesh) is {:.9g}{}",

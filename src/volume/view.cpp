@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "core/numeric.h"
 #include "scene/camera_rig.h"
 
 namespace strahl {
@@ -92,8 +93,7 @@ VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& d
     Vec2 mid = 0.5 * (lo + hi);
     Vec3 along = glm::dot(box.center(), v.forward) * v.forward;
     v.origin = mid.x * v.right + mid.y * v.up + along - 2.0 * r * v.forward;
-    // A flat solid (a disc seen edge-on) still needs a window of some height.
-    double floor = 1e-3 * r;
+    double floor = kFlatWindowRel * r;
     v.half_width = margin * std::max(0.5 * (hi.x - lo.x), floor);
     v.half_height = margin * std::max(0.5 * (hi.y - lo.y), floor);
     return v;
@@ -116,7 +116,7 @@ VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& di
         hw = std::max(hw, std::abs(glm::dot(q, v.right)) / depth);
         hh = std::max(hh, std::abs(glm::dot(q, v.up)) / depth);
     }
-    double floor = 1e-3 / distance;
+    double floor = kFlatWindowRel / distance;
     v.half_width = margin * std::max(hw, floor);
     v.half_height = margin * std::max(hh, floor);
     return v;
