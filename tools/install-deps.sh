@@ -14,8 +14,11 @@ packages=(
     # SVG figure is well-formed XML)
     catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool
     libxml2-utils
-    # tools/: benchmarks and plots, the reference renderer, fuzzing
+    # tools/: benchmarks and plots, the reference renderer, fuzzing, the Embree references the
+    # benchmarks build for themselves (never linked into strahl), GNU parallel for
+    # tools/render-tiles (and its test)
     libbenchmark-dev povray python3 python3-matplotlib time clang libclang-rt-14-dev
+    libembree-dev parallel
 )
 
 missing=()
