@@ -44,13 +44,27 @@ struct F3 {
 struct D3 {
     double x = 0, y = 0, z = 0;
 };
-D3 operator+(D3 a, D3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-D3 operator-(D3 a, D3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-D3 operator*(double s, D3 a) { return {s * a.x, s * a.y, s * a.z}; }
-double dot(D3 a, D3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-D3 cross(D3 a, D3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-D3 normalize(D3 a) { return (1.0 / std::sqrt(dot(a, a))) * a; }
-D3 d3(F3 f) { return {f.x, f.y, f.z}; }
+D3 operator+(D3 a, D3 b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+D3 operator-(D3 a, D3 b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+D3 operator*(double s, D3 a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+double dot(D3 a, D3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+D3 cross(D3 a, D3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+D3 normalize(D3 a) {
+    return (1.0 / std::sqrt(dot(a, a))) * a;
+}
+D3 d3(F3 f) {
+    return {f.x, f.y, f.z};
+}
 
 // Binary STL as a triangle soup: three vertices per triangle, in the file's order.
 std::vector<F3> read_stl(const std::string& path) {
@@ -130,17 +144,23 @@ int main(int argc, char** argv) {
             if (i + 1 >= argc) fail(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--lattice") n = std::stoi(value());
-        else if (a == "--threads") threads = std::stoi(value());
-        else if (a == "--packet") packet = std::stoi(value());
+        if (a == "--lattice")
+            n = std::stoi(value());
+        else if (a == "--threads")
+            threads = std::stoi(value());
+        else if (a == "--packet")
+            packet = std::stoi(value());
         else if (a == "-h" || a == "--help") {
             std::puts("usage: volume MESH.stl [--lattice N] [--threads T] [--packet 1|16]");
             return 0;
-        } else if (!a.empty() && a[0] == '-') fail("unknown flag " + a);
-        else path = a;
+        } else if (!a.empty() && a[0] == '-')
+            fail("unknown flag " + a);
+        else
+            path = a;
     }
     if (path.empty()) fail("no mesh given");
-    if (n < 2 || threads < 1 || (packet != 1 && packet != 16)) fail("bad lattice, threads or packet");
+    if (n < 2 || threads < 1 || (packet != 1 && packet != 16))
+        fail("bad lattice, threads or packet");
 
     auto start = std::chrono::steady_clock::now();
     const std::vector<F3> v = read_stl(path);
@@ -178,8 +198,8 @@ int main(int argc, char** argv) {
     // strahl's default view and window (src/volume/view.cpp).
     const double deg = 3.14159265358979323846 / 180.0;
     const double around = 40 * deg, down = 40 * deg;
-    const D3 fwd = normalize(D3{std::cos(down) * std::sin(around), -std::sin(down),
-                                std::cos(down) * std::cos(around)});
+    const D3 fwd = normalize(
+        D3{std::cos(down) * std::sin(around), -std::sin(down), std::cos(down) * std::cos(around)});
     const D3 hint = std::fabs(fwd.y) < 0.9 ? D3{0, 1, 0} : D3{0, 0, 1};
     const D3 right = normalize(cross(fwd, hint));
     const D3 up = cross(right, fwd);
@@ -234,10 +254,18 @@ int main(int argc, char** argv) {
                 for (auto [x, y] : pts) {
                     D3 o = origin + x * right + y * up;
                     RTCRayHit rh;
-                    rh.ray = RTCRay{static_cast<float>(o.x), static_cast<float>(o.y),
-                                    static_cast<float>(o.z), 0, static_cast<float>(fwd.x),
-                                    static_cast<float>(fwd.y), static_cast<float>(fwd.z), 0,
-                                    INFINITY, 0xffffffffu, 0, 0};
+                    rh.ray = RTCRay{static_cast<float>(o.x),
+                                    static_cast<float>(o.y),
+                                    static_cast<float>(o.z),
+                                    0,
+                                    static_cast<float>(fwd.x),
+                                    static_cast<float>(fwd.y),
+                                    static_cast<float>(fwd.z),
+                                    0,
+                                    INFINITY,
+                                    0xffffffffu,
+                                    0,
+                                    0};
                     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
                     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
                     rtcIntersect1(scene, &c.ctx, &rh);

@@ -34,16 +34,36 @@ namespace {
 struct V3 {
     float x = 0, y = 0, z = 0;
 };
-V3 operator+(V3 a, V3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V3 operator-(V3 a, V3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V3 operator-(V3 a) { return {-a.x, -a.y, -a.z}; }
-V3 operator*(float s, V3 a) { return {s * a.x, s * a.y, s * a.z}; }
-V3 operator*(V3 a, V3 b) { return {a.x * b.x, a.y * b.y, a.z * b.z}; }
-float dot(V3 a, V3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 cross(V3 a, V3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-V3 normalize(V3 a) { return (1.0f / std::sqrt(dot(a, a))) * a; }
-V3 reflect(V3 d, V3 n) { return d - (2.0f * dot(d, n)) * n; }
-float max_abs(V3 a) { return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)}); }
+V3 operator+(V3 a, V3 b) {
+    return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+V3 operator-(V3 a, V3 b) {
+    return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+V3 operator-(V3 a) {
+    return {-a.x, -a.y, -a.z};
+}
+V3 operator*(float s, V3 a) {
+    return {s * a.x, s * a.y, s * a.z};
+}
+V3 operator*(V3 a, V3 b) {
+    return {a.x * b.x, a.y * b.y, a.z * b.z};
+}
+float dot(V3 a, V3 b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+V3 cross(V3 a, V3 b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+V3 normalize(V3 a) {
+    return (1.0f / std::sqrt(dot(a, a))) * a;
+}
+V3 reflect(V3 d, V3 n) {
+    return d - (2.0f * dot(d, n)) * n;
+}
+float max_abs(V3 a) {
+    return std::max({std::fabs(a.x), std::fabs(a.y), std::fabs(a.z)});
+}
 
 [[noreturn]] void fail(const std::string& what) {
     std::fprintf(stderr, "whitted: %s\n", what.c_str());
@@ -320,8 +340,9 @@ void cylinder_bounds(const RTCBoundsFunctionArguments* a) {
     const Cylinder& c = static_cast<const Cylinder*>(a->geometryUserPtr)[a->primID];
     V3 top = c.base + c.length * c.axis;
     *a->bounds_o = RTCBounds{std::min(c.base.x, top.x) - c.r, std::min(c.base.y, top.y) - c.r,
-                             std::min(c.base.z, top.z) - c.r, 0, std::max(c.base.x, top.x) + c.r,
-                             std::max(c.base.y, top.y) + c.r, std::max(c.base.z, top.z) + c.r, 0};
+                             std::min(c.base.z, top.z) - c.r, 0,
+                             std::max(c.base.x, top.x) + c.r, std::max(c.base.y, top.y) + c.r,
+                             std::max(c.base.z, top.z) + c.r, 0};
 }
 
 // ---- the tracer -------------------------------------------------------------------------------
@@ -352,22 +373,20 @@ struct Tracer {
         sf.p = o + t * d;
         V3 n;
         switch (geom_of[geom]) {
-        case kSpheres: {
-            const Sphere& sp = s.spheres[prim];
-            n = (1.0f / sp.r) * (sf.p - sp.c);
-            sf.m = &s.materials[sp.material];
-            break;
-        }
-        case kCylinders: {
-            const Cylinder& c = s.cylinders[prim];
-            V3 q = sf.p - c.base;
-            n = normalize(q - dot(q, c.axis) * c.axis);
-            sf.m = &s.materials[c.material];
-            break;
-        }
-        default:
-            n = s.triangle_normal[prim];
-            sf.m = &s.materials[s.triangle_material[prim]];
+            case kSpheres: {
+                const Sphere& sp = s.spheres[prim];
+                n = (1.0f / sp.r) * (sf.p - sp.c);
+                sf.m = &s.materials[sp.material];
+                break;
+            }
+            case kCylinders: {
+                const Cylinder& c = s.cylinders[prim];
+                V3 q = sf.p - c.base;
+                n = normalize(q - dot(q, c.axis) * c.axis);
+                sf.m = &s.materials[c.material];
+                break;
+            }
+            default: n = s.triangle_normal[prim]; sf.m = &s.materials[s.triangle_material[prim]];
         }
         sf.d = normalize(d);
         sf.to_eye = -sf.d;
@@ -442,7 +461,8 @@ struct Tracer {
         if (w_reflect > 0 || m.t > 0) {
             ++counts.reflected;
             V3 dir = reflect(sf.d, sf.facing);
-            result = result + w_reflect * trace(offset(sf.p, sf.facing), dir, depth + 1, ctx, counts);
+            result =
+                result + w_reflect * trace(offset(sf.p, sf.facing), dir, depth + 1, ctx, counts);
         }
         if (refracts) {
             ++counts.refracted;
@@ -551,19 +571,29 @@ int main(int argc, char** argv) {
             if (i + 1 >= argc) fail(a + " needs a value");
             return argv[++i];
         };
-        if (a == "--width") width = std::stoi(value());
-        else if (a == "--height") height = std::stoi(value());
-        else if (a == "--threads") threads = std::stoi(value());
-        else if (a == "--max-depth") max_depth = std::stoi(value());
-        else if (a == "-o") out_path = value();
-        else if (a == "--single") single = true;
-        else if (a == "--stats") stats = true;
+        if (a == "--width")
+            width = std::stoi(value());
+        else if (a == "--height")
+            height = std::stoi(value());
+        else if (a == "--threads")
+            threads = std::stoi(value());
+        else if (a == "--max-depth")
+            max_depth = std::stoi(value());
+        else if (a == "-o")
+            out_path = value();
+        else if (a == "--single")
+            single = true;
+        else if (a == "--stats")
+            stats = true;
         else if (a == "-h" || a == "--help") {
-            std::puts("usage: whitted SCENE.nff [--width W] [--height H] [--threads T] "
-                      "[--max-depth D] [-o OUT.ppm] [--single] [--stats]");
+            std::puts(
+                "usage: whitted SCENE.nff [--width W] [--height H] [--threads T] "
+                "[--max-depth D] [-o OUT.ppm] [--single] [--stats]");
             return 0;
-        } else if (!a.empty() && a[0] == '-') fail("unknown flag " + a);
-        else scene_path = a;
+        } else if (!a.empty() && a[0] == '-')
+            fail("unknown flag " + a);
+        else
+            scene_path = a;
     }
     if (scene_path.empty()) fail("no scene given");
     if (width < 1 || height < 1 || threads < 1 || max_depth < 1) fail("bad size, threads or depth");
@@ -656,7 +686,8 @@ int main(int argc, char** argv) {
                             py[n++] = y;
                         }
                     if (single)
-                        for (int i = 0; i < n; ++i) out[i] = tr.trace(s.from, dirs[i], 1, incoherent, c);
+                        for (int i = 0; i < n; ++i)
+                            out[i] = tr.trace(s.from, dirs[i], 1, incoherent, c);
                     else
                         tr.trace_packet(dirs, n, out, coherent, incoherent, c);
                     for (int i = 0; i < n; ++i)
@@ -700,11 +731,12 @@ int main(int argc, char** argv) {
                     single ? "single rays" : "16-ray packets for camera and shadow rays");
         std::printf("  primitives %zu spheres, %zu cylinders, %zu triangles\n", s.spheres.size(),
                     s.cylinders.size(), s.triangles.size() / 3);
-        std::printf("  parse  %.4f s\n  build  %.4f s\n  render %.4f s\n  write  %.4f s\n",
-                    parse_s, build_s, render_s, write_s);
-        std::printf("  rays   camera %lld (hits %lld), shadow %lld, reflected %lld, refracted %lld\n",
-                    static_cast<long long>(width) * height, total.camera_hits, total.shadow,
-                    total.reflected, total.refracted);
+        std::printf("  parse  %.4f s\n  build  %.4f s\n  render %.4f s\n  write  %.4f s\n", parse_s,
+                    build_s, render_s, write_s);
+        std::printf(
+            "  rays   camera %lld (hits %lld), shadow %lld, reflected %lld, refracted %lld\n",
+            static_cast<long long>(width) * height, total.camera_hits, total.shadow,
+            total.reflected, total.refracted);
     }
     return 0;
 }
