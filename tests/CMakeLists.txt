@@ -66,7 +66,7 @@ catch_discover_tests(strahl_image_tests TEST_PREFIX "image: ")
 # The command line, by running the strahl executable as a user would.
 add_executable(strahl_cli_tests test_cli.cpp test_cli_hostile.cpp test_cli_interrupt.cpp
     test_cli_docs.cpp test_cli_image_module.cpp test_cli_output.cpp test_cli_ray.cpp
-    test_cli_tiles.cpp test_cli_volume.cpp)
+    test_cli_spd_generators.cpp test_cli_tiles.cpp test_cli_volume.cpp)
 target_link_libraries(strahl_cli_tests PRIVATE strahl_test_main nlohmann_json::nlohmann_json
     strahl_options)
 target_compile_options(strahl_cli_tests PRIVATE ${strahl_front_end_options})
