@@ -11,10 +11,10 @@ packages=(
     libtinyobjloader-dev libglfw3-dev libgl-dev
     # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), script (a terminal for
     # the progress-bar test), a virtual display, xdotool (clicks in strahl view), xmllint (the
-    # SVG figure is well-formed XML), python3 (tools/make-abgabe --check), GNU parallel
-    # (tools/render-tiles)
+    # SVG figure is well-formed XML), GNU parallel (tools/render-tiles), man (the installed
+    # manual page); python3 (above) runs tools/make-abgabe --check and tools/check-layers
     catch2 openimageio-tools bsdutils xvfb xauth libgl1-mesa-dri libglx-mesa0 xdotool
-    libxml2-utils python3 parallel
+    libxml2-utils parallel man-db
     # tools/: benchmarks and plots, the reference renderer, fuzzing, the Embree references the
     # benchmarks build for themselves (never linked into strahl)
     libbenchmark-dev povray python3-matplotlib time clang libclang-rt-14-dev libembree-dev
