@@ -89,7 +89,7 @@ catch_discover_tests(strahl_cli_tests TEST_PREFIX "cli: ")
 # No include runs up the layers (docs/architecture.md's table, the build's include folders).
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layers COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-layers
-    --build-layers ${PROJECT_BINARY_DIR}/layers)
+    --build-layers ${PROJECT_BINARY_DIR}/layers --compile ${CMAKE_CXX_COMPILER})
 
 # The installation works from its prefix (cmake --install into a temporary folder).
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${PROJECT_BINARY_DIR}
