@@ -11,6 +11,8 @@
 #include <sstream>
 #include <string>
 
+#include "read_text.h"
+
 namespace cli_sandbox {
 
 inline const std::string kStrahl = STRAHL_EXECUTABLE;
@@ -47,12 +49,7 @@ struct Sandbox {
         std::filesystem::remove(dir / "stderr.txt");
         return r;
     }
-    std::string read(const std::string& name) const {
-        std::ifstream in(dir / name, std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        return ss.str();
-    }
+    std::string read(const std::string& name) const { return test_files::read_text(dir / name); }
     bool exists(const std::string& name) const { return std::filesystem::exists(dir / name); }
     size_t file_count() const {
         return static_cast<size_t>(std::distance(std::filesystem::directory_iterator(dir),

@@ -10,16 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "read_text.h"
 #include "scene/load.h"
 
 namespace strahl::testing {
 
-inline std::string read_text(const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream out;
-    out << in.rdbuf();
-    return out.str();
-}
+using test_files::read_text;
 
 inline std::string without_trailing_newlines(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == '\r')) s.pop_back();

@@ -18,13 +18,6 @@ namespace {
 
 const fs::path kRoot = STRAHL_SOURCE_DIR;
 
-std::string read_file(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 /// tools/make-abgabe (Debian's /usr/bin/python3, as the other tools) run with this build's
 /// strahl, from the sandbox.
 std::string make_abgabe(const std::string& args) {
@@ -68,7 +61,7 @@ TEST_CASE("abgabe: every table, transcript and figure is what strahl prints now"
 TEST_CASE("abgabe: a number that strahl no longer prints is found", "[docs]") {
     Sandbox box;
     require_tool(box, "/usr/bin/python3", "python3");
-    std::string page = read_file(kRoot / "docs" / "abgabe.md");
+    std::string page = test_files::read_text(kRoot / "docs" / "abgabe.md");
     // The category counts of the torus: change the last digit of the first count in the part.
     const std::string marker = "<!-- abgabe:categories -->";
     size_t part = page.find(marker);
@@ -86,7 +79,7 @@ TEST_CASE("abgabe: a number that strahl no longer prints is found", "[docs]") {
     CHECK_THAT(changed.out, Catch::Contains("abgabe.md: categories"));
     // Made anew, the part is as strahl prints it again, and the rest of the page is untouched.
     REQUIRE(box.run(make_abgabe("--only categories --doc abgabe.md")).code == 0);
-    CHECK(box.read("abgabe.md") == read_file(kRoot / "docs" / "abgabe.md"));
+    CHECK(box.read("abgabe.md") == test_files::read_text(kRoot / "docs" / "abgabe.md"));
     CHECK(box.run(make_abgabe("--check --only categories --doc abgabe.md")).code == 0);
 
     // A part the page lacks, or one the script does not know, is an error, not a silent skip.
@@ -104,7 +97,7 @@ TEST_CASE("abgabe: its ray figures are well-formed SVG, and every image it shows
           "[docs]") {
     Sandbox box;
     require_tool(box, "xmllint", "libxml2-utils");
-    const std::string page = read_file(kRoot / "docs" / "abgabe.md");
+    const std::string page = test_files::read_text(kRoot / "docs" / "abgabe.md");
     int figures = 0;
     for (const std::string& target : image_links(page)) {
         INFO(target);
@@ -115,7 +108,7 @@ TEST_CASE("abgabe: its ray figures are well-formed SVG, and every image it shows
         Result lint = box.run("xmllint --noout '" + file.string() + "'");
         INFO(lint.err);
         CHECK(lint.code == 0);
-        std::string svg = read_file(file);
+        std::string svg = test_files::read_text(file);
         CHECK_THAT(svg, Catch::StartsWith("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "));
         CHECK_THAT(svg, Catch::Contains("strahl ray: "));
     }

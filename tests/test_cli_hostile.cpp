@@ -71,9 +71,7 @@ TEST_CASE("hostile: every hostile file is refused with its expected message", "[
             if (other != name && fs::path(other).stem().string() == stem) input = other;
         INFO("file: " << stem);
         REQUIRE(!input.empty());
-        std::ifstream in(kHostile / name);
-        std::string expected((std::istreambuf_iterator<char>(in)),
-                             std::istreambuf_iterator<char>());
+        const std::string expected = test_files::read_text(kHostile / name);
         Sandbox box;
         check_refused(box, render_in(box, kHostile, input), without_trailing_newlines(expected));
         ++checked;

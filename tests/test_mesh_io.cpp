@@ -160,8 +160,7 @@ TEST_CASE("mesh io: a write that breaks off keeps the old file and leaves no tem
         std::signal(SIGXFSZ, previous);
         CHECK_THAT(error, Catch::Matchers::StartsWith("cannot write '" + path.string() + "': "));
     }
-    std::ifstream in(path, std::ios::binary);
-    CHECK(std::string(std::istreambuf_iterator<char>(in), {}) == old_bytes);
+    CHECK(testing::read_text(path) == old_bytes);
     int files = 0;
     for ([[maybe_unused]] const auto& entry : fs::directory_iterator(tmp.dir)) ++files;
     CHECK(files == 1);
