@@ -1,5 +1,5 @@
 # The fuzz targets for every reader of untrusted files (docs/hardening.md). With -DSTRAHL_FUZZ=ON
-# and clang they link libFuzzer (tools/fuzz builds and runs them, over strahl_core built with
+# and clang they link libFuzzer (tools/fuzz builds and runs them, over the libraries built with
 # coverage instrumentation, AddressSanitizer and UndefinedBehaviorSanitizer). In the test suite
 # they link replay_main.cpp instead and replay their seeds, the files of their format in scenes/
 # and tests/data/, as CTest tests: the targets keep building, and under the sanitize preset the
