@@ -353,3 +353,58 @@ TEST_CASE("volume solids: SPD's balls and mount measure their spheres, not their
     REQUIRE(mount.left_out.size() == 1);
     CHECK(mount.left_out[0].surfaces == 512);
 }
+
+TEST_CASE("volume solids: faces that lie on one another are each crossed", "[volume][mesh]") {
+    namespace fs = std::filesystem;
+    fs::path dir =
+        fs::temp_directory_path() / ("strahl-volume-faces-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    auto write = [&](const std::string& name, const Mesh& m) {
+        write_stl_binary(m, (dir / name).string());
+        return (dir / name).string();
+    };
+    auto join = [](Mesh a, const Mesh& b) {
+        auto base = static_cast<std::int32_t>(a.positions.size());
+        a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+        for (auto t : b.triangles) {
+            for (auto& i : t) i += base;
+            a.triangles.push_back(t);
+        }
+        return a;
+    };
+    const Mesh cube = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
+    const Mesh half = make_cube_mesh(Vec3{0.0}, Vec3{1.0, 1.0, 0.5});  // on the cube's floor
+    for (Vec3 dir_ : {default_view_direction(), Vec3{0, 0, 1}, Vec3{0, 0, -1}}) {
+        CAPTURE(dir_.x, dir_.y, dir_.z);
+        VolumeRequest req;
+        req.direction = dir_;
+        req.rays = 256;
+        // Two shells sharing the floor, in one file: entered twice there, the union is the cube
+        // (it measured 0.70, and 0.5 seen along z).
+        VolumeReport two = measure_volume(load_scene(write("two.stl", join(cube, half))), req);
+        CHECK(within(two, 1.0));
+        CHECK(any_note(two, "overlap"));
+        // A face doubled with both windings on the floor: a sheet with no inside (0.66, or 0).
+        Mesh sheet = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
+        Mesh doubled = sheet;
+        for (int k = 0; k < 2; ++k) {  // the floor's two triangles, once each way
+            std::array<std::int32_t, 3> t = sheet.triangles[static_cast<std::size_t>(k)];
+            doubled.triangles.push_back(t);
+            std::swap(t[1], t[2]);
+            doubled.triangles.push_back(t);
+        }
+        VolumeReport d = measure_volume(load_scene(write("doubled.stl", doubled)), req);
+        CHECK(within(d, 1.0));
+        CHECK(d.open_rays == 0);
+    }
+    SECTION("two copies of one mesh: the union once, parity none") {
+        VolumeReport once = measure_volume(load_scene(write("twice.stl", join(cube, cube))), {});
+        CHECK(within(once, 1.0));
+        VolumeRequest parity;
+        parity.rule = InsideRule::parity;
+        VolumeReport none =
+            measure_volume(load_scene(write("twice.stl", join(cube, cube))), parity);
+        CHECK(std::abs(none.volume) < 1e-9);
+    }
+    fs::remove_all(dir);
+}

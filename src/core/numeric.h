@@ -69,6 +69,11 @@ inline constexpr double kCheckerNudge = 1e-6;
 /// that several triangles share. Watertight triangle tests agree on such points to a few ulps.
 inline constexpr double kSameCrossingRel = 1e-10;
 
+/// Two mesh triangles met at one place whose unit normals' dot product is at most this face
+/// opposite ways: a face doubled with both windings, which cancels. Their normals come from the
+/// same corners in the other order, so they agree to a few ulps.
+inline constexpr double kOppositeFacesDot = -(1.0 - 1e-9);
+
 /// Crossings of two CSG leaves closer than this along the line, relative to the scene-scale
 /// magnitude (1 + max|p|) of the point (as kOffsetRel) or to the way the line travelled to it
 /// (|t·d|, for a line from far away), whichever is larger, are one place where both surfaces meet:

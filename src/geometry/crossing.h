@@ -24,6 +24,9 @@ struct Crossing {
     Part part = Part::surface;
     std::int32_t element = -1;  ///< the CSG leaf or mesh triangle it lies on, as Hit::element
     int prim = -1;              ///< set by the scene-level query
+    /// A mesh triangle met exactly on its edge or corner, which the triangles sharing it report
+    /// too: one crossing told several times (geometry/triangle_mesh.cpp merges them).
+    bool on_border = false;
 };
 static_assert(sizeof(Crossing) <= 24, "volume mode sorts millions of crossings");
 

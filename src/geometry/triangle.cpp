@@ -50,7 +50,7 @@ std::optional<TriangleHit> intersect(const ShearedRay& r, const Vec3& v0, const 
     double det = u + v + w;
     if (det == 0.0) return std::nullopt;  // edge-on: the line lies in the triangle's plane
     double t_scaled = u * r.sz * a[kz] + v * r.sz * b[kz] + w * r.sz * c[kz];
-    return TriangleHit{t_scaled / det, det};
+    return TriangleHit{t_scaled / det, det, u == 0.0 || v == 0.0 || w == 0.0};
 }
 
 std::optional<Hit> first_hit(const Triangle& tri, const Ray& ray, Range range) {

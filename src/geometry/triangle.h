@@ -32,6 +32,8 @@ ShearedRay shear(const Ray& ray);
 struct TriangleHit {
     double t;
     double det;  ///< its sign says which side the ray comes from (negative: against the normal)
+    /// Met exactly on an edge or a corner, where the triangles that share it are met as well.
+    bool on_border = false;
 };
 /// The watertight test against the triangle (v0, v1, v2), counter-clockwise from outside.
 std::optional<TriangleHit> intersect(const ShearedRay& ray, const Vec3& v0, const Vec3& v1,

@@ -56,27 +56,66 @@ std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range ran
 namespace {
 
 /// Sorts the crossings from `first_new` on and merges those at one distance (each within the
-/// tolerance of the one before): one kind only is one crossing reported by several triangles;
-/// both kinds is a line grazing an edge or a vertex. (A line through a saddle vertex would
-/// cross there with both kinds around it; a lattice of rays meets a vertex exactly with
-/// probability zero.)
-void merge_coincident(CrossingList& out, size_t first_new) {
+/// tolerance of the one before):
+/// - triangles lying on one another and facing opposite ways (a face doubled with both
+///   windings, a pocket's floor on its box's) cancel in pairs: such a sheet has no inside;
+/// - what is left of one kind only: the triangles met on an edge or a corner are one crossing
+///   told several times, and each triangle met inside is a face of its own (two boxes on one
+///   floor are entered twice there);
+/// - of both kinds: a line grazing an edge or a corner, or cutting it in a chord too short to
+///   tell, a touch.
+/// (A line through a saddle vertex would cross there with both kinds around it; a lattice of
+/// rays meets a vertex exactly with probability zero.)
+void merge_coincident(const MeshGeometry& g, CrossingList& out, size_t first_new) {
     auto mine = out.begin() + static_cast<std::ptrdiff_t>(first_new);
     std::sort(mine, out.end(), [](const Crossing& a, const Crossing& b) {
         return a.t < b.t || (a.t == b.t && a.element < b.element);
     });
+    auto normal = [&](const Crossing& c) {
+        const auto& v = g.corners[static_cast<size_t>(c.element)];
+        return glm::normalize(glm::cross(v[1] - v[0], v[2] - v[0]));
+    };
     size_t write = first_new;
     for (size_t i = first_new; i < out.size();) {
         size_t j = i + 1;
-        bool mixed = false;
         while (j < out.size() &&
-               out[j].t - out[j - 1].t <= kSameCrossingRel * (1.0 + std::abs(out[j].t))) {
-            mixed = mixed || out[j].kind != out[i].kind;
+               out[j].t - out[j - 1].t <= kSameCrossingRel * (1.0 + std::abs(out[j].t)))
             ++j;
+        if (j - i == 1) {  // the rule, not the exception: nothing to merge
+            out[write++] = out[i];
+            i = j;
+            continue;
         }
-        Crossing c = out[i];
-        if (mixed) c.kind = CrossingKind::touch;
-        out[write++] = c;
+        // Bit k set: out[i + k] cancelled. A place met by more than 64 triangles (a vertex of
+        // a fan) is merged without cancelling.
+        std::uint64_t cancelled = 0;
+        if (j - i <= 64)
+            for (size_t a = i; a < j; ++a) {
+                if (cancelled >> (a - i) & 1u || out[a].kind != CrossingKind::enter) continue;
+                for (size_t b = i; b < j; ++b)
+                    if (!(cancelled >> (b - i) & 1u) && out[b].kind == CrossingKind::exit &&
+                        glm::dot(normal(out[a]), normal(out[b])) <= kOppositeFacesDot) {
+                        cancelled |= (1ull << (a - i)) | (1ull << (b - i));
+                        break;
+                    }
+            }
+        const Crossing* first = nullptr;
+        bool mixed = false, border = false;
+        int faces = 0;  // the triangles met inside, each a face of its own
+        for (size_t k = i; k < j; ++k) {
+            if (k - i < 64 && cancelled >> (k - i) & 1u) continue;
+            if (!first) first = &out[k];
+            mixed = mixed || out[k].kind != first->kind;
+            border = border || out[k].on_border;
+            faces += out[k].on_border ? 0 : 1;
+        }
+        if (first) {
+            Crossing c = *first;
+            c.on_border = false;
+            if (mixed) c.kind = CrossingKind::touch;
+            const int copies = mixed ? 1 : faces + (border ? 1 : 0);
+            for (int k = 0; k < copies; ++k) out[write++] = c;
+        }
         i = j;
     }
     out.resize(write);
@@ -89,8 +128,8 @@ inline void cross_triangle(const MeshGeometry& g, std::int32_t k, const Ray& lin
     if (auto h = intersect(sheared, c[0], c[1], c[2])) {
         // As for a lone triangle: a line against the normal goes in.
         bool entering = glm::dot(line.dir, glm::cross(c[1] - c[0], c[2] - c[0])) < 0.0;
-        out.push_back(
-            {h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface, k});
+        out.push_back({h->t, entering ? CrossingKind::enter : CrossingKind::exit, Part::surface, k,
+                       -1, h->on_border});
     }
 }
 
@@ -110,7 +149,7 @@ void crossings(const TriangleMesh& mesh, const Ray& line, CrossingList& out) {
             cross_triangle(g, k, line, sheared, out);
         return true;
     });
-    merge_coincident(out, first_new);
+    merge_coincident(g, out, first_new);
 }
 
 Triangle triangle_of(const TriangleMesh& mesh, int element) {
@@ -243,9 +282,12 @@ template <class V>
             double t[kLanes];
             const V tv = (u * r.sz * az + v * r.sz * bz + w * r.sz * cz) / det;
             __builtin_memcpy(t, &tv, sizeof tv);
+            // On an edge or a corner: an edge function exactly 0 (intersect()'s on_border).
+            const unsigned border = lane_bits<_CMP_EQ_OQ>(u, zero) |
+                                    lane_bits<_CMP_EQ_OQ>(v, zero) | lane_bits<_CMP_EQ_OQ>(w, zero);
             for (; hits != 0; hits &= hits - 1) {
                 const int l = std::countr_zero(hits);
-                out[g0 + l]->push_back({t[l], kind, Part::surface, k});
+                out[g0 + l]->push_back({t[l], kind, Part::surface, k, -1, (border >> l & 1u) != 0});
             }
         }
     }
@@ -297,7 +339,7 @@ void crossings(const TriangleMesh& mesh, const RayBoxTest* tests, const Ray* lin
                 if (lines_in >> r & 1u) cross_triangle(g, k, lines[r], sheared[r], *out[r]);
     });
     for (int r = 0; r < kMaxPacket; ++r)
-        if (mask >> r & 1u) merge_coincident(*out[r], first_new[r]);
+        if (mask >> r & 1u) merge_coincident(g, *out[r], first_new[r]);
 }
 
 }  // namespace strahl

@@ -14,15 +14,13 @@ MapSolids map_solids(const Scene& scene) {
     // What `strahl volume` measures; an unbounded solid, which it refuses, is only left out.
     MapSolids solids;
     solids.scene = std::move(select_solids(scene).scene);
-    for (const Primitive& p : solids.scene.primitives)
-        solids.surface.push_back(is_bare_surface(p.shape));
     solids.bvh = build_bvh(solids.scene.primitives);
     return solids;
 }
 
 ThicknessPicture thickness_picture(const MapSolids& solids, const Camera& camera, int width,
                                    int height, int threads) {
-    MeasuredSolids measured{solids.scene, solids.bvh, solids.surface};
+    MeasuredSolids measured{solids.scene, solids.bvh, {}};
     VolumeView view = scene_camera_view(camera, width, height);
     ThicknessMap map =
         thickness_map(measured, view, std::max(width, height), InsideRule::winding, threads);

@@ -15,7 +15,6 @@ namespace strahl {
 struct MapSolids {
     Scene scene;
     Bvh bvh;
-    std::vector<bool> surface;
 };
 
 /// Picks the solids; none at all leaves solids.scene.primitives empty.

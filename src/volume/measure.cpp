@@ -47,7 +47,6 @@ double half_diagonal(const std::vector<Primitive>& solids) {
 struct Group {
     Scene scene;
     Bvh bvh;
-    std::vector<bool> surface;
     std::vector<std::size_t> members;  ///< indices into the selection's primitives
     std::vector<VolumeView> views;
     double size = 0.0;
@@ -115,7 +114,9 @@ public:
                 };
                 auto estimate = [&](std::size_t gi, int threads, bool report) {
                     const Group& g = groups_[gi];
-                    MeasuredSolids solids{g.scene, g.bvh, g.surface};
+                    // No surface_prim: every primitive is a solid or a closed shell's own mesh,
+                    // so no crossing of one is another's told again.
+                    MeasuredSolids solids{g.scene, g.bvh, {}};
                     EstimateOptions o = options(level.group_rays[gi], threads);
                     if (req_.adaptive && r == 0) {
                         // The pilot lattice chooses the cells to refine, for every replica of
@@ -204,10 +205,7 @@ std::vector<Group> make_groups(const Scene& selected,
         Group& g = groups[gi];
         g.members = members[gi];
         g.scene.source = selected.source;
-        for (std::size_t k : g.members) {
-            g.scene.primitives.push_back(selected.primitives[k]);
-            g.surface.push_back(is_bare_surface(selected.primitives[k].shape));
-        }
+        for (std::size_t k : g.members) g.scene.primitives.push_back(selected.primitives[k]);
         g.bvh = build_bvh(g.scene.primitives);
         g.size = half_diagonal(g.scene.primitives);
     }
@@ -460,16 +458,28 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         c.inconsistent_edges = topo.inconsistent_edges;
         c.non_manifold_edges = topo.non_manifold_edges;
         c.shells = topo.shells;
-        // The divergence theorem of what was measured of it: its closed shells, wound outwards.
+        // The divergence theorem of what was measured of it, its closed shells wound outwards;
+        // and its ray cast, where the groups its shells are in hold nothing else.
+        std::vector<bool> in_group(groups.size(), false);
+        bool measured = false;
         for (std::size_t k = 0; k < sel.source.size(); ++k) {
             if (sel.source[k] != m.primitive) continue;
-            const Shape& shape = sel.scene.primitives[k].shape;
-            if (!std::holds_alternative<TriangleMesh>(untransformed(shape))) continue;
-            c.divergence_volume = divergence_volume(surface_triangles(shape));
+            measured = true;
+            c.divergence_volume +=
+                divergence_volume(surface_triangles(sel.scene.primitives[k].shape));
             for (std::size_t gi = 0; gi < groups.size(); ++gi)
-                if (groups[gi].members.size() == 1 && groups[gi].members[0] == k)
-                    c.ray_cast = report.groups[gi].volume;
+                for (std::size_t member : groups[gi].members)
+                    in_group[gi] = in_group[gi] || member == k;
         }
+        double ray_cast = 0.0;
+        bool alone = measured;
+        for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+            if (!in_group[gi]) continue;
+            ray_cast += report.groups[gi].volume;
+            for (std::size_t member : groups[gi].members)
+                alone = alone && sel.source[member] == m.primitive;
+        }
+        if (alone) c.ray_cast = ray_cast;
         report.meshes.push_back(c);
     }
     // Where the union and the winding integral part, solids overlap.
@@ -484,9 +494,7 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
     if (req.map_size > 0) {
         // The map is a picture of everything measured, in one view: the first.
         Bvh bvh = build_bvh(sel.scene.primitives);
-        std::vector<bool> surface;
-        for (const Primitive& p : sel.scene.primitives) surface.push_back(is_bare_surface(p.shape));
-        MeasuredSolids all{sel.scene, bvh, surface};
+        MeasuredSolids all{sel.scene, bvh, {}};
         VolumeView view =
             req.scene_camera ? groups[0].views[0]
             : req.projection == VolumeProjection::parallel

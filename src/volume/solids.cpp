@@ -314,36 +314,33 @@ void note_mended(SolidSelection& sel, const std::string& what, const SourceLoc& 
              loc});
 }
 
-/// Adds the closed shells to the selection: a mesh that needed nothing as it is, the other
-/// meshes built anew from their closed shells, each closed shell of lone surfaces as a mesh of
-/// its own at its first surface's statement.
+/// Adds the closed shells to the selection, each a primitive of its own (a mesh's triangles
+/// report crossings at one place once, which two shells on one plane must not share): a mesh of
+/// one shell that needed nothing as it is, every other shell as a mesh built from it, at the
+/// statement of its mesh or of its first surface.
 void add_shells(const Scene& scene, const std::vector<Origin>& origins,
                 const std::vector<Candidate>& closed, SolidSelection& sel) {
     std::vector<std::vector<const Candidate*>> per_origin(origins.size());
     for (const Candidate& c : closed) per_origin[c.origin].push_back(&c);
     for (std::size_t o = 1; o < origins.size(); ++o) {
-        if (per_origin[o].empty()) continue;
+        const std::vector<const Candidate*>& shells = per_origin[o];
+        if (shells.empty()) continue;
         const Primitive& p = *origins[o].mesh;
-        bool intact = origins[o].intact;
-        for (const Candidate* c : per_origin[o]) intact = intact && !c->inside_out;
-        Primitive measured = p;
-        if (!intact) {
-            Mesh joined;
-            std::size_t turned = 0, inside_out = 0;
-            for (const Candidate* c : per_origin[o]) {
-                auto base = static_cast<std::int32_t>(joined.positions.size());
-                joined.positions.insert(joined.positions.end(), c->mesh.positions.begin(),
-                                        c->mesh.positions.end());
-                for (auto t : c->mesh.triangles)
-                    joined.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-                turned += c->turned;
-                inside_out += c->inside_out ? 1 : 0;
-            }
-            note_mended(sel, mesh_name(scene, p), p.loc, turned, inside_out, per_origin[o].size());
-            measured.shape = shell_shape(joined);
+        if (origins[o].intact && shells.size() == 1 && !shells[0]->inside_out) {
+            sel.scene.primitives.push_back(p);
+            sel.source.push_back(origins[o].index);
+            continue;
         }
-        sel.scene.primitives.push_back(std::move(measured));
-        sel.source.push_back(origins[o].index);
+        std::size_t turned = 0, inside_out = 0;
+        for (const Candidate* c : shells) {
+            turned += c->turned;
+            inside_out += c->inside_out ? 1 : 0;
+            Primitive shell = p;
+            shell.shape = shell_shape(c->mesh);
+            sel.scene.primitives.push_back(std::move(shell));
+            sel.source.push_back(origins[o].index);
+        }
+        note_mended(sel, mesh_name(scene, p), p.loc, turned, inside_out, shells.size());
     }
     for (const Candidate* c : per_origin[0]) {
         const Primitive& first = scene.primitives[c->first_primitive];

@@ -30,9 +30,10 @@ struct Mended {
 };
 
 struct SolidSelection {
-    /// The primitives to measure: solids as the scene has them, meshes whose every shell is
-    /// closed and wound outwards as they are, and every other closed shell as a mesh of its own
-    /// (at the statement of its first primitive).
+    /// The primitives to measure: solids as the scene has them, a mesh of one closed shell wound
+    /// outwards as it is, and every other closed shell as a mesh of its own (at the statement of
+    /// its mesh or first surface). Bare surfaces are only ever met inside these meshes, which
+    /// count a crossing several triangles report at one edge once.
     Scene scene;
     /// For each primitive measured, the index of its (first) primitive in the input scene.
     std::vector<std::size_t> source;
