@@ -24,6 +24,7 @@ add_library(strahl_core STATIC
     geometry/polygon.cpp
     geometry/shape.cpp
     geometry/sphere.cpp
+    geometry/support.cpp
     geometry/torus.cpp
     geometry/transformed.cpp
     geometry/triangle.cpp

@@ -40,6 +40,7 @@ add_executable(strahl_tests
     test_transform.cpp
     test_triangle.cpp
     test_sphere.cpp
+    test_support.cpp
     test_volume.cpp
     test_volume_battery.cpp
     test_volume_solids.cpp

@@ -355,8 +355,13 @@ TEST_CASE("polygon: triangulate covers a concave outline exactly, once", "[polyg
         return out;
     }();
     const std::vector<Vec2> square{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    // A keyhole: round the outside, along a bridge to a hole, round the hole the other way and
+    // back along the bridge, so two corners are visited twice (a square frame as one outline).
+    const std::vector<Vec2> keyhole{{-1.5, -1.5}, {1.5, -1.5},  {1.5, 1.5},  {-1.5, 1.5},
+                                    {-1.5, -1.5}, {-0.5, -0.5}, {-0.5, 0.5}, {0.5, 0.5},
+                                    {0.5, -0.5},  {-0.5, -0.5}};
     std::mt19937_64 rng(3);
-    for (const std::vector<Vec2>* outline : {&kL, &star, &square}) {
+    for (const std::vector<Vec2>* outline : {&kL, &star, &square, &keyhole}) {
         const std::vector<Vec2> g = gear(0.8, 1.0);
         for (const auto* xy : {outline, &g}) {
             const Vec3 n = glm::normalize(Vec3{0.3, -0.9, 0.2});

@@ -289,6 +289,24 @@ TEST_CASE("volume solids: the scene camera's view holds each solid wholly, or is
                           Catch::Contains("'ring' is not in the view") ||
                               Catch::Contains("'ring' is not wholly inside"));
     }
+    SECTION("a union reaching out of the view by a thin spike: its support tells") {
+        CHECK_THROWS_WITH(
+            measure("perspective { eye 0 0 -5  look_at 0 0 0  fov 40 }\n"
+                    "union { sphere { center 0 0 0  radius 1 }\n"
+                    "  cylinder { base 0 0 0  top 66430 74746 6949  radius 0.0001 } }\n",
+                    req),
+            Catch::Contains("the union at test.scene:2:1 is not wholly inside the view"));
+    }
+    SECTION("a box face on through a telephoto lens: the lattice turned in the image too") {
+        // With the image's rows along the box's edges, every shifted lattice met the same
+        // number of rays: 1.00008805 +- 8.5e-16.
+        VolumeReport r = measure(
+            "perspective { eye 0 0 -3000  look_at 0 0 0  fov 0.0345952 }\n"
+            "box { min -0.5 -0.5 -0.5  max 0.5 0.5 0.5 }\n",
+            req);
+        CHECK(within(r, 1.0));
+        CHECK(r.std_error > 1e-9);
+    }
     SECTION("an orthographic camera: its plane must not cut a solid, nor one lie behind") {
         const std::string ortho = "orthographic { eye 0 0 0  look_at 0 0 1  width 10 }\n";
         CHECK_THROWS_WITH(measure(ortho + "sphere \"cut\" { center 0 0 0  radius 1 }\n", req),

@@ -105,12 +105,15 @@ std::vector<std::array<int, 3>> triangulate(const std::vector<Vec3>& vertices) {
             const int c = open[(k + 1) % open.size()];
             if (left_of(a, b, c) <= 0.0) continue;
             bool empty = true;
-            for (int q : open)
-                if (q != a && q != b && q != c && left_of(a, b, q) >= 0.0 &&
-                    left_of(b, c, q) >= 0.0 && left_of(c, a, q) >= 0.0) {
+            for (int q : open) {
+                // A corner at the place of one of the ear's own (an outline that runs round a
+                // hole and back along a bridge, a keyhole, visits them twice) is no obstacle.
+                if (p[q] == p[a] || p[q] == p[b] || p[q] == p[c]) continue;
+                if (left_of(a, b, q) >= 0.0 && left_of(b, c, q) >= 0.0 && left_of(c, a, q) >= 0.0) {
                     empty = false;
                     break;
                 }
+            }
             if (!empty) continue;
             out.push_back({a, b, c});
             open.erase(open.begin() + static_cast<std::ptrdiff_t>(k));

@@ -19,33 +19,19 @@ namespace {
 
 /// The cells of one view's lattice, row by row, in lattice coordinates: cell (i, row) is a
 /// fixed unit square, and its ray passes through the point `offset` within it (sub-cells of a
-/// refined cell likewise). Parallel: the square stands for h × h of the window, rotated by
-/// `angle`, and only cells whose ray lies in the window are cast; central: the cells are the
-/// pixels of the image rectangle, one more column and row than it needs so that every shift
-/// keeps it covered (past its border there is nothing, as the guard rail checks).
+/// refined cell likewise). The square stands for h × h of the window (parallel) or of the image
+/// plane at distance 1 (central), the lattice turned by `angle` there, and only cells whose ray
+/// lies in the window or image are cast.
 class Lattice {
 public:
     Lattice(const VolumeView& view, const EstimateOptions& o) : view_(view), o_(o) {
-        double longer = 2.0 * std::max(view.half_width, view.half_height);
-        if (view.projection == VolumeProjection::parallel) {
-            h_ = longer / o.rays;
-            cos_ = std::cos(o.angle);
-            sin_ = std::sin(o.angle);
-            // Every lattice point in the window lies within its circumscribed circle.
-            double reach = std::hypot(view.half_width, view.half_height) / h_ + 2.0;
-            half_rows_ = static_cast<int>(std::ceil(reach));
-            rows_ = static_cast<std::size_t>(2 * half_rows_ + 1);
-        } else {
-            nx_ =
-                std::max(1, static_cast<int>(std::lround(2.0 * view.half_width / longer * o.rays)));
-            ny_ = std::max(1,
-                           static_cast<int>(std::lround(2.0 * view.half_height / longer * o.rays)));
-            px_ = 2.0 * view.half_width / nx_;
-            py_ = 2.0 * view.half_height / ny_;
-            ++nx_;
-            ++ny_;
-            rows_ = static_cast<std::size_t>(ny_);
-        }
+        h_ = 2.0 * std::max(view.half_width, view.half_height) / o.rays;
+        cos_ = std::cos(o.angle);
+        sin_ = std::sin(o.angle);
+        // Every lattice point in the rectangle lies within its circumscribed circle.
+        double reach = std::hypot(view.half_width, view.half_height) / h_ + 2.0;
+        half_rows_ = static_cast<int>(std::ceil(reach));
+        rows_ = static_cast<std::size_t>(2 * half_rows_ + 1);
     }
 
     bool parallel() const { return view_.projection == VolumeProjection::parallel; }
@@ -53,7 +39,6 @@ public:
 
     /// The cells [begin, end) of row r.
     std::pair<int, int> row_range(std::size_t r) const {
-        if (!parallel()) return {0, nx_};
         double v = row_v(r) + o_.offset.y;
         // x = h(cos·u − sin·v) in [−hw, hw] and y = h(sin·u + cos·v) in [−hh, hh], u = i + ox.
         double lo = -kInfinity, hi = kInfinity;
@@ -78,20 +63,15 @@ public:
         // cells are refined. (Sub-rays centred on the cell's one ray instead would keep the
         // lattice's cancellation of first-order errors, but blur the refined region's edge:
         // measured, a bias 30 times the error bar on a box.)
-        double du = (a + o_.offset.x) * sub, dv = (b + o_.offset.y) * sub;
-        if (parallel()) {
-            double u = i + du, v = row_v(r) + dv;
-            double x = h_ * (cos_ * u - sin_ * v), y = h_ * (sin_ * u + cos_ * v);
-            return {Ray{view_.origin + x * view_.right + y * view_.up, view_.forward},
-                    h_ * h_ * sub * sub};
-        }
-        // Central: x to the right, y up on the image plane at distance 1.
-        double x = -view_.half_width + (i - 0.5 + du) * px_;
-        double y = -view_.half_height + (static_cast<double>(r) - 0.5 + dv) * py_;
-        double area = px_ * py_ * sub * sub;
-        // The solid angle per unit of image area at (x, y) is cos³θ = (1 + x² + y²)^(-3/2).
-        // Taken where the ray crosses, not averaged over the cell, it keeps the estimate
-        // unbiased for a uniformly placed ray.
+        double u = i + (a + o_.offset.x) * sub, v = row_v(r) + (b + o_.offset.y) * sub;
+        double x = h_ * (cos_ * u - sin_ * v), y = h_ * (sin_ * u + cos_ * v);
+        double area = h_ * h_ * sub * sub;
+        if (parallel())
+            return {Ray{view_.origin + x * view_.right + y * view_.up, view_.forward}, area};
+        // Central: x to the right, y up on the image plane at distance 1. The solid angle per
+        // unit of image area at (x, y) is cos³θ = (1 + x² + y²)^(-3/2); taken where the ray
+        // crosses, not averaged over the cell, it keeps the estimate unbiased for a uniformly
+        // placed ray.
         double q = 1.0 + x * x + y * y;
         double weight = o_.weights == CentralWeights::exact ? area / (q * std::sqrt(q)) : area;
         return {Ray{view_.origin, view_.forward + x * view_.right + y * view_.up}, weight};
@@ -140,8 +120,6 @@ private:
     std::size_t rows_ = 0;
     double h_ = 0.0, cos_ = 1.0, sin_ = 0.0;
     int half_rows_ = 0;
-    int nx_ = 0, ny_ = 0;
-    double px_ = 0.0, py_ = 0.0;
 };
 
 /// What went wrong on a ray, kept per row so the first one (in row order) is reported

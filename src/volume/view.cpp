@@ -7,6 +7,7 @@
 #include <optional>
 #include <utility>
 
+#include "geometry/support.h"
 #include "render/camera.h"
 
 namespace strahl {
@@ -137,124 +138,42 @@ VolumeView scene_camera_view(const Camera& camera, int width, int height) {
     return v;
 }
 
-namespace {
-
-/// The view's region in its own frame: a point at depth z (along forward) and lateral x, y is
-/// in view when z is positive (central) or not negative (parallel) and |x|, |y| are within the
-/// half extents (times z for central).
-struct ViewRegion {
-    const VolumeView& view;
-
-    bool central() const { return view.projection == VolumeProjection::central; }
-    double depth(const Vec3& p) const { return glm::dot(p - view.origin, view.forward); }
-    bool in_front(const Vec3& p) const { return central() ? depth(p) > 0.0 : depth(p) >= 0.0; }
-    bool beside(const Vec3& p) const {
-        Vec3 q = p - view.origin;
-        double scale = central() ? depth(p) : 1.0;
-        return std::abs(glm::dot(q, view.right)) > view.half_width * scale ||
-               std::abs(glm::dot(q, view.up)) > view.half_height * scale;
-    }
-
-    /// The ball lies wholly in view: in front by more than its radius, and at least its radius
-    /// inside each side of the window or of the frustum.
-    bool holds(const Vec3& c, double r) const {
-        Vec3 q = c - view.origin;
-        double z = glm::dot(q, view.forward);
-        double x = std::abs(glm::dot(q, view.right)), y = std::abs(glm::dot(q, view.up));
-        if (!central())
-            return z - r >= 0.0 && x + r <= view.half_width && y + r <= view.half_height;
-        // A side plane through the eye with inward normal (t·forward − side)/√(1 + t²).
-        auto clear = [&](double lateral, double t) {
-            return (t * z - lateral) / std::sqrt(1.0 + t * t) >= r;
-        };
-        return z - r > 0.0 && clear(x, view.half_width) && clear(y, view.half_height);
-    }
-
-    /// The points' verdict: behind if one is behind, beside if one is outside the sides.
-    template <class Points>
-    InView points(const Points& ps) const {
-        bool side = false;
-        for (const Vec3& p : ps) {
-            if (!in_front(p)) return InView::behind;
-            side = side || beside(p);
-        }
-        return side ? InView::beside : InView::inside;
-    }
-};
-
-/// The verdict of the points and ball that bound the shape, when they do not lie on it: they
-/// prove it inside, never outside.
-InView bounded_by(const ViewRegion& region, const Shape& shape) {
-    if (region.points(bounds(shape).corners()) == InView::inside) return InView::inside;
-    if (auto ball = bounding_ball(shape); ball && region.holds(ball->first, ball->second))
-        return InView::inside;
-    return InView::unknown;
-}
-
-InView csg_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t node,
-                   const Affine* to_world);
-
-/// A CSG leaf or child, placed by `to_world` (the CSG's own transform) if given.
-InView part_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t child,
-                    const Affine* to_world) {
-    if (child < 0) return csg_in_view(region, tree, -1 - child, to_world);
-    const Shape& leaf = tree.leaves[static_cast<std::size_t>(child)];
-    return to_world ? shape_in_view(region.view, transformed(leaf, *to_world))
-                    : shape_in_view(region.view, leaf);
-}
-
-/// A union lies in view if all its children do, and out of it if one does; an intersection in
-/// view if one child does; a difference if its first child does.
-InView csg_in_view(const ViewRegion& region, const CsgTree& tree, std::int32_t node,
-                   const Affine* to_world) {
-    const CsgNode& n = tree.nodes[static_cast<std::size_t>(node)];
-    if (n.op == CsgOp::subtract) {
-        InView first = part_in_view(region, tree, n.children[0], to_world);
-        return first == InView::inside ? first : InView::unknown;
-    }
-    bool all_inside = true;
-    for (std::int32_t child : n.children) {
-        InView v = part_in_view(region, tree, child, to_world);
-        if (n.op == CsgOp::intersect && v == InView::inside) return v;
-        if (n.op == CsgOp::unite && (v == InView::beside || v == InView::behind)) return v;
-        all_inside = all_inside && v == InView::inside;
-    }
-    return n.op == CsgOp::unite && all_inside ? InView::inside : InView::unknown;
-}
-
-}  // namespace
-
 InView shape_in_view(const VolumeView& view, const Shape& shape) {
-    ViewRegion region{view};
-    const auto* placed = std::get_if<Transformed>(&shape);
-    const Shape& local = placed ? *placed->shape : shape;
-    const Affine w = placed ? to_world(*placed) : Affine{};
-    std::vector<Vec3> points;
-    auto add = [&](const Vec3& p) { points.push_back(w.point(p)); };
-    // Shapes that lie within their points' hull and reach every one of them: the points'
-    // verdict is the shape's, either way (the region is convex).
-    if (const auto* b = std::get_if<Box>(&local)) {
-        for (const Vec3& c : Bounds{b->lo, b->hi}.corners()) add(c);
-    } else if (const auto* t = std::get_if<Triangle>(&local)) {
-        for (const Vec3& c : {t->v0, t->v1, t->v2}) add(c);
-    } else if (const auto* poly = std::get_if<Polygon>(&local)) {
-        for (const Vec3& c : poly->vertices) add(c);
-    } else if (const auto* mesh = std::get_if<TriangleMesh>(&local)) {
-        for (const auto& tri : mesh->geometry->corners)
-            for (const Vec3& c : tri) add(c);
-    } else if (const auto* sphere = std::get_if<Sphere>(&local); sphere && !placed) {
-        // The ball is the sphere: in view, or a point of it lies outside.
-        if (region.holds(sphere->center, sphere->radius)) return InView::inside;
-        double front = region.depth(sphere->center) - sphere->radius;
-        bool behind = front < 0.0 || (region.central() && front == 0.0);
-        return behind ? InView::behind : InView::beside;
-    } else if (const auto* csg = std::get_if<Csg>(&local)) {
-        if (bounded_by(region, shape) == InView::inside) return InView::inside;
-        return csg_in_view(region, *csg->tree, 0, placed ? &w : nullptr);
-    } else {
-        return bounded_by(region, shape);
+    // The view is the intersection of half-spaces n·x <= d: the four sides of the window (or of
+    // the frustum, planes through the eye), and the camera's plane. The shape lies in it when
+    // its support along each n is within d; beyond it, exactly, a point of it lies outside.
+    const bool central = view.projection == VolumeProjection::central;
+    struct Side {
+        Vec3 n;
+        double d;
+    };
+    std::vector<Side> sides;
+    for (const auto& [axis, half] :
+         {std::pair{view.right, view.half_width}, std::pair{view.up, view.half_height}})
+        for (double sign : {1.0, -1.0}) {
+            if (central) {
+                // Through the eye, tilted out by the half angle's tangent.
+                Vec3 n = glm::normalize(sign * axis - half * view.forward);
+                sides.push_back({n, glm::dot(n, view.origin)});
+            } else {
+                sides.push_back({sign * axis, glm::dot(sign * axis, view.origin) + half});
+            }
+        }
+    bool unknown = false;
+    // The camera's plane first: a solid partly behind it is reported as that.
+    Support back = support(shape, -view.forward);
+    const double plane = -glm::dot(view.forward, view.origin);
+    if (back.reach > plane || (central && back.reach == plane)) {
+        if (back.exact) return InView::behind;
+        unknown = true;
     }
-    return region.points(points);
+    for (const Side& side : sides) {
+        Support s = support(shape, side.n);
+        if (s.reach <= side.d) continue;
+        if (s.exact) return InView::beside;
+        unknown = true;
+    }
+    return unknown ? InView::unknown : InView::inside;
 }
 
 std::vector<Camera> cameras_around(const Camera& camera, int k) {
