@@ -294,3 +294,26 @@ TEST_CASE("volume: --adaptive needs more than one lattice to measure its error",
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Catch::Contains("--replicas 2 or more"));
 }
+
+TEST_CASE("volume: no NaN, no inf, and flags that cannot apply refused", "[volume]") {
+    Sandbox box;
+    box.write("empty.scene",
+              "difference { box { min 0 0 0  max 1 1 1 }  box { min 0 0 0  max 1 1 1 } }\n");
+    for (const char* flags : {"--convergence", "--convergence csv", "--convergence --json"}) {
+        CAPTURE(flags);
+        Result r = box.run(strahl(std::string("volume empty.scene --rays 64 ") + flags));
+        CHECK(r.code == 0);
+        CHECK_THAT(r.out,
+                   !Catch::Contains("nan") && !Catch::Contains("inf ") && !Catch::Contains("inf,"));
+    }
+    box.write("ball.scene", "sphere { center 0 0 0  radius 1 }\n");
+    Result tiny = box.run(strahl("volume ball.scene --exact 1e-320"));
+    CHECK(tiny.code == 2);
+    CHECK_THAT(tiny.err, Catch::Contains("--exact must be a positive volume from"));
+    box.write(
+        "ortho.scene",
+        "orthographic { eye 0 0 -5  look_at 0 0 0  width 4 }\nsphere { center 0 0 0  radius 1 }\n");
+    Result pyramid = box.run(strahl("volume ortho.scene --camera scene --weights pyramid"));
+    CHECK(pyramid.code == 2);
+    CHECK_THAT(pyramid.err, Catch::Contains("the scene's camera is orthographic"));
+}

@@ -264,7 +264,7 @@ TEST_CASE("volume solids: a window for each group of solids whose boxes overlap"
         REQUIRE(r.groups.size() == 1);
         REQUIRE(r.warnings.size() == 1);
         CHECK_THAT(r.warnings[0], Catch::Contains("1 solid was crossed by fewer than 10 rays") &&
-                                      Catch::Contains("its volume is missing"));
+                                      Catch::Contains("it is missing from the estimate"));
     }
 }
 
@@ -425,4 +425,42 @@ TEST_CASE("volume solids: faces that lie on one another are each crossed", "[vol
         CHECK(std::abs(none.volume) < 1e-9);
     }
     fs::remove_all(dir);
+}
+
+TEST_CASE("volume solids: what the error bar cannot see is warned about", "[volume]") {
+    auto warned = [](const VolumeReport& r, const std::string& text) {
+        for (const std::string& w : r.warnings)
+            if (w.find(text) != std::string::npos) return true;
+        return false;
+    };
+    SECTION("a needle of a union seen end on") {
+        VolumeRequest req;
+        req.direction = Vec3{0, 0, 1};
+        VolumeReport r = measure(
+            "union { sphere { center 0 0 0  radius 1 }\n"
+            "  cylinder { base 1.5 0 0  top 1.5 0 1000  radius 5e-4 } }\n",
+            req);
+        CHECK(warned(r, "the cylinder that is part 2 of the union at test.scene:1:1"));
+        // Seen from the side, it is crossed by many rays: no warning.
+        CHECK_FALSE(warned(measure("union { sphere { center 0 0 0  radius 1 }\n"
+                                   "  cylinder { base 1.5 0 0  top 1.5 0 3  radius 0.2 } }\n"),
+                           "so thin"));
+    }
+    SECTION("a box far from the origin for its size") {
+        VolumeRequest req;
+        req.direction = Vec3{0, 0, 1};
+        VolumeReport r = measure("box { min 100000000000 0 0  max 100000000001 1 1 }\n", req);
+        CHECK(warned(r, "lies 1e+11 from the origin"));
+        CHECK(measure("box { min 0 0 0  max 1 1 1 }\n", req).warnings.empty());
+    }
+    SECTION("one lattice, or two") {
+        VolumeRequest one;
+        one.replicas = 1;
+        CHECK(
+            warned(measure("sphere { center 0 0 0  radius 1 }\n", one), "one lattice is a guide"));
+        VolumeRequest two;
+        two.replicas = 2;
+        CHECK(warned(measure("sphere { center 0 0 0  radius 1 }\n", two), "only two estimates"));
+        CHECK(measure("sphere { center 0 0 0  radius 1 }\n").warnings.empty());
+    }
 }

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -159,10 +160,13 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
         fmt::print("  convergence (relative error against {})\n", r.reference_source);
         fmt::print("    {:>6} {:>12} {:>18} {:>10} {:>10} {:>9}\n", "N", "rays", "volume", "error",
                    "std error", "seconds");
+        // Relative to a volume of 0 (every solid empty) nothing is: "-".
+        const bool relative = *r.reference > 0.0;
+        auto shown = [&](double x) { return relative ? fmt::format("{:.2e}", x) : "-"; };
         for (const ConvergenceRow& c : r.convergence)
-            fmt::print("    {:>6} {:>12} {:>18.12g} {:>10.2e} {:>10.2e} {:>9.3f}\n", c.n,
-                       grouped(c.rays), c.volume, c.volume / *r.reference - 1.0,
-                       c.std_error / *r.reference, c.seconds);
+            fmt::print("    {:>6} {:>12} {:>18.12g} {:>10} {:>10} {:>9.3f}\n", c.n, grouped(c.rays),
+                       c.volume, shown(c.volume / *r.reference - 1.0),
+                       shown(c.std_error / *r.reference), c.seconds);
     }
     for (const MeshCheck& m : r.meshes) {
         // The divergence theorem against the ray cast of the mesh alone, where there is one.
@@ -185,9 +189,13 @@ void print_text(const VolumeArgs& a, const VolumeReport& r) {
 
 void print_csv(const VolumeReport& r) {
     fmt::print("n,rays,volume,relative_error,relative_std_error,seconds\n");
+    // Relative to a volume of 0 (every solid empty) nothing is: empty fields.
+    const bool relative = *r.reference > 0.0;
+    auto shown = [&](double x) { return relative ? fmt::format("{:.6e}", x) : std::string(); };
     for (const ConvergenceRow& c : r.convergence)
-        fmt::print("{},{},{:.17g},{:.6e},{:.6e},{:.6f}\n", c.n, c.rays, c.volume,
-                   c.volume / *r.reference - 1.0, c.std_error / *r.reference, c.seconds);
+        fmt::print("{},{},{:.17g},{},{},{:.6f}\n", c.n, c.rays, c.volume,
+                   shown(c.volume / *r.reference - 1.0), shown(c.std_error / *r.reference),
+                   c.seconds);
 }
 
 void print_json(const VolumeArgs& a, const VolumeReport& r) {
@@ -236,7 +244,8 @@ void print_json(const VolumeArgs& a, const VolumeReport& r) {
             conv.push_back({{"n", c.n},
                             {"rays", c.rays},
                             {"volume", c.volume},
-                            {"relative_error", c.volume / *r.reference - 1.0},
+                            {"relative_error",
+                             *r.reference > 0.0 ? json(c.volume / *r.reference - 1.0) : json()},
                             {"std_error", c.std_error},
                             {"seconds", c.seconds}});
         j["convergence"] = {
@@ -319,8 +328,11 @@ int run_volume(VolumeArgs& a) {
                         "--rays {} with it",
                         limits::kMaxAdaptiveRays));
 
-    if (a.exact && !(std::isfinite(*a.exact) && *a.exact > 0.0))
-        throw InputError(fmt::format("--exact must be a positive volume, got {}", *a.exact));
+    if (a.exact && !(std::isnormal(*a.exact) && *a.exact > 0.0))
+        throw InputError(fmt::format(
+            "--exact must be a positive volume from {:.3g} up (a number relative errors can be "
+            "taken against), got {}",
+            std::numeric_limits<double>::min(), *a.exact));
     if (!a.map.empty()) {
         check_output_path(a.map);
         // A square map is the largest: its values (8 bytes a pixel) and the image of them.
@@ -334,6 +346,11 @@ int run_volume(VolumeArgs& a) {
 
     std::vector<std::string> warnings;
     Scene scene = load_scene(a.scene, &warnings, q.scene_camera);
+    if (q.scene_camera && q.weights == CentralWeights::pyramid &&
+        scene.camera.projection == Projection::orthographic)
+        throw InputError(
+            "--weights pyramid applies to central projection, and the scene's camera is "
+            "orthographic (a parallel view): leave out one of them");
     if (q.scene_camera && a.projection_flag->count() > 0) {
         const bool central = scene.camera.projection == Projection::perspective;
         if (central != (q.projection == VolumeProjection::central))
@@ -390,8 +407,8 @@ std::function<int()> add_volume_command(CLI::App& app) {
                         "central: rays from a camera, each standing for a pyramid")
             ->check(CLI::IsMember({"parallel", "central"}));
     cmd->add_option("--weights", a->weights,
-                    "Central projection: exact (each pixel's solid angle, default) or pyramid "
-                    "(the coursework's one pyramid for every ray: biased)")
+                    "Central projection: exact (the solid angle each ray stands for, default) or "
+                    "pyramid (the coursework's one pyramid for every ray: biased)")
         ->check(CLI::IsMember({"exact", "pyramid"}));
     cmd->add_option("--count", a->count,
                     "What is inside: winding (entries minus exits > 0, overlaps count once; "

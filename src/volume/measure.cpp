@@ -13,6 +13,7 @@
 #include "accel/bvh.h"
 #include "core/diag.h"
 #include "core/parallel.h"
+#include "geometry/support.h"
 #include "mesh/mesh_analysis.h"
 #include "volume/exact_volume.h"
 #include "volume/groups.h"
@@ -266,6 +267,104 @@ double level_error(const Level& level, bool one_estimate) {
     return standard_error(std::vector<double>(level.quarters.begin(), level.quarters.end()));
 }
 
+/// Solids too few rays crossed: the lattices' spread may not show their error, and a solid no
+/// ray met is missing from the volume, or empty.
+void warn_sparse(const Scene& selected, const Level& top, VolumeReport& report) {
+    std::size_t sparse = 0, fewest = 0;
+    for (std::size_t k = 0; k < top.fewest.size(); ++k) {
+        if (top.fewest[k] >= kMinSolidRays) continue;
+        if (sparse++ == 0 || top.fewest[k] < top.fewest[fewest]) fewest = k;
+    }
+    if (sparse == 0) return;
+    report.warnings.push_back(fmt::format(
+        "{} crossed by fewer than {} rays in a lattice ({}{}, by {}): the error bar may not "
+        "show {} error{}; raise --rays",
+        sparse == 1 ? "1 solid was" : fmt::format("{} solids were", sparse), kMinSolidRays,
+        sparse == 1 ? "" : "the fewest, ", describe_primitive(selected.primitives[fewest]),
+        top.fewest[fewest], sparse == 1 ? "its" : "their",
+        top.fewest[fewest] == 0
+            ? ", and a solid no ray crossed is empty or thinner than the rays: then it is "
+              "missing from the estimate"
+            : ""));
+}
+
+/// The rays a box of parts of the shape could be crossed by at most in the view: the area of its
+/// outline's bounding rectangle (on the window, or on the image plane) over a cell's.
+double rays_at_most(const Shape& part, const VolumeView& view, int rays) {
+    const double cell = 2.0 * std::max(view.half_width, view.half_height) / rays;
+    if (view.projection == VolumeProjection::parallel) {
+        double w = support(part, view.right).reach + support(part, -view.right).reach;
+        double h = support(part, view.up).reach + support(part, -view.up).reach;
+        return w * h / (cell * cell);
+    }
+    Vec2 lo{kInfinity}, hi{-kInfinity};
+    for (const Vec3& c : bounds(part).corners()) {
+        Vec3 q = c - view.origin;
+        double depth = glm::dot(q, view.forward);
+        if (!(depth > 0.0)) return kInfinity;  // reaching round the eye: no bound from this
+        Vec2 image{glm::dot(q, view.right) / depth, glm::dot(q, view.up) / depth};
+        lo = glm::min(lo, image);
+        hi = glm::max(hi, image);
+    }
+    return (hi.x - lo.x) * (hi.y - lo.y) / (cell * cell);
+}
+
+/// Parts of CSG solids so thin along the view that few rays can cross them (a needle seen end
+/// on): the solid is crossed by many rays, and the part by none, unseen.
+void warn_thin_parts(const std::vector<Group>& groups, const Level& top, VolumeReport& report) {
+    std::size_t thin = 0;
+    std::string first;
+    double fewest = kInfinity;
+    for (std::size_t gi = 0; gi < groups.size(); ++gi) {
+        const Group& g = groups[gi];
+        for (const Primitive& p : g.scene.primitives) {
+            const auto* placed = std::get_if<Transformed>(&p.shape);
+            const auto* csg = std::get_if<Csg>(placed ? placed->shape.get() : &p.shape);
+            if (!csg) continue;
+            for (std::size_t k = 0; k < csg->tree->leaves.size(); ++k) {
+                const Shape& leaf = csg->tree->leaves[k];
+                Shape part = placed ? transformed(leaf, to_world(*placed)) : leaf;
+                double rays = kInfinity;
+                for (const VolumeView& v : g.views)
+                    rays = std::min(rays, rays_at_most(part, v, top.group_rays[gi]));
+                if (!(rays < static_cast<double>(kMinSolidRays))) continue;
+                if (thin++ == 0 || rays < fewest) {
+                    fewest = rays;
+                    first = fmt::format("the {} that is part {} of {}", shape_name(leaf), k + 1,
+                                        describe_primitive(p));
+                }
+            }
+        }
+    }
+    if (thin == 0) return;
+    report.warnings.push_back(fmt::format(
+        "{} of solids {} so thin along the view that fewer than {} rays can cross {} ({}, at "
+        "most {:.2g}): such a part can be missed; raise --rays, or view it from another --dir",
+        thin == 1 ? "1 part" : fmt::format("{} parts", thin), thin == 1 ? "is" : "are",
+        kMinSolidRays, thin == 1 ? "it" : "each", first, fewest));
+}
+
+/// Groups so far from the origin for their size that the spacing of coordinates there may err
+/// more than the error bar says (a box of size 1 at 1e11, where coordinates lie 1.5e-5 apart).
+void warn_far_from_origin(const std::vector<Group>& groups, VolumeReport& report) {
+    if (!(report.volume > 0.0)) return;
+    const double bar = report.std_error / report.volume;
+    for (const Group& g : groups) {
+        Bounds box;
+        for (const Primitive& p : g.scene.primitives) box.expand(bounds(p.shape));
+        double far = std::max(max_abs_component(box.lo), max_abs_component(box.hi));
+        double spacing = far * std::numeric_limits<double>::epsilon();
+        double relative = spacing / g.size;
+        if (!(relative > bar) || !(relative > kCoordinateSpacingRel)) continue;
+        report.warnings.push_back(fmt::format(
+            "{} lies {:.3g} from the origin, {:.3g} times its size: coordinates there lie "
+            "{:.2g} apart, so its volume may be off by {:.2g} of itself, more than the error "
+            "bar (move it nearer the origin)",
+            describe_primitive(g.scene.primitives.front()), far, far / g.size, spacing, relative));
+        return;  // the first such group says it
+    }
+}
+
 std::string left_out_note(const LeftOut& l) {
     return fmt::format("left out {}: {}", l.what, l.reason);
 }
@@ -285,6 +384,10 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         if (!sel.empty.empty()) {
             // Nothing but empty solids: the volume is 0, and no ray is needed to know it.
             report.error_method = "none needed: every solid is empty";
+            if (req.convergence)
+                report.notes.push_back(
+                    "no convergence table: with every solid empty, no ray "
+                    "was cast");
             return report;
         }
         std::string why = "the scene has no bounded solid";
@@ -404,6 +507,11 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.error_method =
             "standard error of the lattice's four interleaved halves (one lattice has no spread "
             "of its own: --replicas gives independent ones)";
+    if (one_estimate)
+        report.warnings.push_back(
+            "the error bar of one lattice is a guide, and can miss the error (for a solid of "
+            "even thickness seen along an axis its halves can agree exactly); use --replicas 4 "
+            "or more for one that covers it");
     if (per_level == 2)
         report.warnings.push_back(
             "the error bar is the spread of only two estimates, a rough guide: the true error "
@@ -420,25 +528,9 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         report.reference_source = fmt::format("the estimate at N = {}", req.rays);
     }
 
-    // Solids too few rays crossed: the lattices' spread may not show their error, and a solid
-    // no ray met is missing from the volume.
-    {
-        std::size_t sparse = 0, fewest = 0;
-        for (std::size_t k = 0; k < top.fewest.size(); ++k) {
-            if (top.fewest[k] >= kMinSolidRays) continue;
-            if (sparse++ == 0 || top.fewest[k] < top.fewest[fewest]) fewest = k;
-        }
-        if (sparse > 0)
-            report.warnings.push_back(fmt::format(
-                "{} crossed by fewer than {} rays in a lattice ({}{}, by {}): the error bar may "
-                "not show {} error{}; raise --rays",
-                sparse == 1 ? "1 solid was" : fmt::format("{} solids were", sparse), kMinSolidRays,
-                sparse == 1 ? "" : "the fewest, ", describe_primitive(sel.scene.primitives[fewest]),
-                top.fewest[fewest], sparse == 1 ? "its" : "their",
-                top.fewest[fewest] == 0
-                    ? ", and where no ray crossed a solid its volume is missing from the estimate"
-                    : ""));
-    }
+    warn_sparse(sel.scene, top, report);
+    warn_thin_parts(groups, top, report);
+    warn_far_from_origin(groups, report);
     if (req.weights == CentralWeights::pyramid && report.projection == VolumeProjection::central)
         report.warnings.push_back(
             "the pyramid weights over-estimate every ray off the view's centre by about sec³θ "

@@ -53,6 +53,11 @@ inline constexpr int kMinWindowRays = 16;
 /// volume): the report warns.
 inline constexpr std::uint64_t kMinSolidRays = 10;
 
+/// Coordinates spaced closer than this fraction of a group's size (a group less than about 4500
+/// times its size from the origin) are far finer than any estimate resolves: only coarser
+/// spacing is warned about, where it also exceeds the error bar.
+inline constexpr double kCoordinateSpacingRel = 1e-12;
+
 /// One view's result: the mean over its replicas.
 struct ViewResult {
     Vec3 direction{0.0};
