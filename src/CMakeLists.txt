@@ -77,7 +77,7 @@ strahl_layer(accel SOURCES bvh_tree.cpp BELOW core)
 # The shapes and their two questions, first_hit and crossings.
 strahl_layer(geometry
     SOURCES box.cpp cone.cpp csg.cpp cylinder.cpp plane.cpp polygon.cpp shape.cpp sphere.cpp
-        torus.cpp transformed.cpp triangle.cpp triangle_mesh.cpp
+        support.cpp torus.cpp transformed.cpp triangle.cpp triangle_mesh.cpp
     BELOW accel
     PRIVATE_LINK fmt::fmt)
 

@@ -264,7 +264,7 @@ TEST_CASE("volume solids: a window for each group of solids whose boxes overlap"
         REQUIRE(r.groups.size() == 1);
         REQUIRE(r.warnings.size() == 1);
         CHECK_THAT(r.warnings[0], Catch::Contains("1 solid was crossed by fewer than 10 rays") &&
-                                      Catch::Contains("its volume is missing"));
+                                      Catch::Contains("it is missing from the estimate"));
     }
 }
 
@@ -288,6 +288,24 @@ TEST_CASE("volume solids: the scene camera's view holds each solid wholly, or is
                                   req),
                           Catch::Contains("'ring' is not in the view") ||
                               Catch::Contains("'ring' is not wholly inside"));
+    }
+    SECTION("a union reaching out of the view by a thin spike: its support tells") {
+        CHECK_THROWS_WITH(
+            measure("perspective { eye 0 0 -5  look_at 0 0 0  fov 40 }\n"
+                    "union { sphere { center 0 0 0  radius 1 }\n"
+                    "  cylinder { base 0 0 0  top 66430 74746 6949  radius 0.0001 } }\n",
+                    req),
+            Catch::Contains("the union at test.scene:2:1 is not wholly inside the view"));
+    }
+    SECTION("a box face on through a telephoto lens: the lattice turned in the image too") {
+        // With the image's rows along the box's edges, every shifted lattice met the same
+        // number of rays: 1.00008805 +- 8.5e-16.
+        VolumeReport r = measure(
+            "perspective { eye 0 0 -3000  look_at 0 0 0  fov 0.0345952 }\n"
+            "box { min -0.5 -0.5 -0.5  max 0.5 0.5 0.5 }\n",
+            req);
+        CHECK(within(r, 1.0));
+        CHECK(r.std_error > 1e-9);
     }
     SECTION("an orthographic camera: its plane must not cut a solid, nor one lie behind") {
         const std::string ortho = "orthographic { eye 0 0 0  look_at 0 0 1  width 10 }\n";
@@ -407,4 +425,42 @@ TEST_CASE("volume solids: faces that lie on one another are each crossed", "[vol
         CHECK(std::abs(none.volume) < 1e-9);
     }
     fs::remove_all(dir);
+}
+
+TEST_CASE("volume solids: what the error bar cannot see is warned about", "[volume]") {
+    auto warned = [](const VolumeReport& r, const std::string& text) {
+        for (const std::string& w : r.warnings)
+            if (w.find(text) != std::string::npos) return true;
+        return false;
+    };
+    SECTION("a needle of a union seen end on") {
+        VolumeRequest req;
+        req.direction = Vec3{0, 0, 1};
+        VolumeReport r = measure(
+            "union { sphere { center 0 0 0  radius 1 }\n"
+            "  cylinder { base 1.5 0 0  top 1.5 0 1000  radius 5e-4 } }\n",
+            req);
+        CHECK(warned(r, "the cylinder that is part 2 of the union at test.scene:1:1"));
+        // Seen from the side, it is crossed by many rays: no warning.
+        CHECK_FALSE(warned(measure("union { sphere { center 0 0 0  radius 1 }\n"
+                                   "  cylinder { base 1.5 0 0  top 1.5 0 3  radius 0.2 } }\n"),
+                           "so thin"));
+    }
+    SECTION("a box far from the origin for its size") {
+        VolumeRequest req;
+        req.direction = Vec3{0, 0, 1};
+        VolumeReport r = measure("box { min 100000000000 0 0  max 100000000001 1 1 }\n", req);
+        CHECK(warned(r, "lies 1e+11 from the origin"));
+        CHECK(measure("box { min 0 0 0  max 1 1 1 }\n", req).warnings.empty());
+    }
+    SECTION("one lattice, or two") {
+        VolumeRequest one;
+        one.replicas = 1;
+        CHECK(
+            warned(measure("sphere { center 0 0 0  radius 1 }\n", one), "one lattice is a guide"));
+        VolumeRequest two;
+        two.replicas = 2;
+        CHECK(warned(measure("sphere { center 0 0 0  radius 1 }\n", two), "only two estimates"));
+        CHECK(measure("sphere { center 0 0 0  radius 1 }\n").warnings.empty());
+    }
 }
