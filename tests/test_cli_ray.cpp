@@ -247,6 +247,14 @@ TEST_CASE("ray: --pixel traces the render's samples and gives the colour it writ
         auto pixel = nlohmann::json::parse(r.out)["pixel"];
         Rgb written{pixel["srgb8"][0], pixel["srgb8"][1], pixel["srgb8"][2]};
         CHECK(written == shaded.at(x, y));
+        // Its colour is what the image stores: the mean of the traced samples, as a float
+        // (through a volatile, as g++ 12 drops a paired double -> float -> double rounding).
+        for (int c = 0; c < 3; ++c) {
+            double sum = 0.0;
+            for (const auto& sample : pixel["traced"]) sum += sample["color"][c].get<double>();
+            volatile float stored = static_cast<float>(sum * (1.0 / 4.0));
+            CHECK(pixel["color"][c].get<double>() == static_cast<double>(stored));
+        }
         // The 2x2 grid of the render, each sample's ray explained by --sample K.
         REQUIRE(pixel["traced"].size() == 4);
         const double grid[4][2] = {{0.25, 0.25}, {0.75, 0.25}, {0.25, 0.75}, {0.75, 0.75}};

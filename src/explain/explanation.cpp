@@ -17,6 +17,15 @@ namespace strahl {
 
 namespace {
 
+/// A double rounded to the float the image stores. Through a volatile, because g++ 12 at -O2
+/// and -O3 drops the rounding when it pairs two such conversions into one vector instruction
+/// (double -> float -> double of a product became the product itself), and the explanation
+/// printed a colour no image can hold, other than the same code built at -O1.
+float stored_float(double v) {
+    volatile float f = static_cast<float>(v);
+    return f;
+}
+
 std::string num(double v) {
     return number_text(v);
 }
@@ -190,8 +199,7 @@ Explanation explain_pixel(const Scene& scene, const Bvh& bvh, const Camera& came
         report.samples.push_back(s);
     }
     Color mean = sum * (1.0 / static_cast<double>(rays.size()));
-    const float stored[3] = {static_cast<float>(mean.r), static_cast<float>(mean.g),
-                             static_cast<float>(mean.b)};
+    const float stored[3] = {stored_float(mean.r), stored_float(mean.g), stored_float(mean.b)};
     report.mean = Color{stored[0], stored[1], stored[2]};
     for (int c = 0; c < 3; ++c)
         report.srgb8[c] =
