@@ -122,12 +122,13 @@ strahl_layer(explain
     BELOW render
     PRIVATE_LINK fmt::fmt)
 
-# Image files: the formats and the sRGB encoding (no image library), and the loader of the
-# module that writes them through OpenImageIO.
+# Image files: the formats and the sRGB encoding, strahl's own encoders (PNG through libpng,
+# PPM and PFM by hand), and the loader of the module that writes the others through OpenImageIO.
 strahl_layer(io
-    SOURCES image_formats.cpp image_module.cpp
+    SOURCES image_formats.cpp image_module.cpp own_formats.cpp png_encoder.cpp pnm_encoder.cpp
+        save_image.cpp
     BELOW core
-    PRIVATE_LINK ${CMAKE_DL_LIBS})
+    PRIVATE_LINK fmt::fmt PNG::PNG ${CMAKE_DL_LIBS})
 
 # The files themselves through OpenImageIO, linked directly (tests, tools) ...
 add_library(strahl_image_files STATIC io/image_io.cpp)
@@ -136,19 +137,13 @@ target_link_libraries(strahl_image_files PUBLIC strahl_io
     PRIVATE OpenImageIO::OpenImageIO fmt::fmt strahl_options)
 set_target_properties(strahl_image_files PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# ... or as a module the executable loads in the background (io/image_module.h), so loading
-# OpenImageIO's libraries does not hold up parsing and rendering.
+# ... or as a module the executable loads for the formats it does not encode itself
+# (io/image_module.h), so that no other command loads OpenImageIO's libraries.
 add_library(strahl_io_module MODULE io/image_module_entry.cpp)
 target_include_directories(strahl_io_module PRIVATE ${strahl_layers_dir}/io)
 target_link_libraries(strahl_io_module PRIVATE strahl_image_files strahl_options)
 set_target_properties(strahl_io_module PROPERTIES OUTPUT_NAME strahl-io PREFIX lib
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} CXX_VISIBILITY_PRESET hidden)
-# Beside it, the libraries it loads, in the order the loader opens them (libstrahl-io.so.deps).
-add_custom_command(TARGET strahl_io_module POST_BUILD
-    COMMAND ${CMAKE_COMMAND} -DMODULE=$<TARGET_FILE:strahl_io_module>
-        -DOUTPUT=$<TARGET_FILE:strahl_io_module>.deps
-        -P ${CMAKE_CURRENT_SOURCE_DIR}/io/list_dependencies.cmake
-    VERBATIM)
 
 # strahl view: the progressive render, the thickness view, camera controls, and the loader of
 # the window module.
@@ -208,7 +203,6 @@ include(GNUInstallDirs)
 set(strahl_module_install_dir lib/strahl)  # core/module_file.h: kInstalledModuleDir, from bin/
 install(TARGETS strahl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS strahl_io_module LIBRARY DESTINATION ${strahl_module_install_dir})
-install(FILES $<TARGET_FILE:strahl_io_module>.deps DESTINATION ${strahl_module_install_dir})
 if(STRAHL_BUILD_PREVIEW)
     install(TARGETS strahl_preview_module LIBRARY DESTINATION ${strahl_module_install_dir})
 endif()

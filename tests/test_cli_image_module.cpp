@@ -1,13 +1,9 @@
-// How strahl loads its image module (io/image_module.cpp): the libraries the build listed
-// beside it first, leaves first, then the module; and with the list missing or stale, the
-// module alone, as any library loads.
-#include <algorithm>
+// Which commands load the image module (io/save_image.h): a render, thickness map or window
+// save to PNG, PPM or PFM loads neither it nor OpenImageIO; the other formats load it, and
+// without it fail with the module's path named and no file left.
 #include <catch2/catch.hpp>
-#include <cstddef>
 #include <filesystem>
-#include <fstream>
 #include <string>
-#include <vector>
 
 #include "cli_sandbox.h"
 
@@ -22,70 +18,57 @@ const char* kScene =
     "point_light { position 2 3 -4 }\n"
     "sphere { center 0 0 0 radius 1 }\n";
 
-const fs::path kBuildDir = fs::path(STRAHL_EXECUTABLE).parent_path();
-
-/// Where the dynamic loader's log (LD_DEBUG=files) first names a library, by path or by name.
-size_t opened_at(const std::string& log, const std::string& library) {
-    return log.find(library);
-}
-
-/// A copy of the executable and the module in the sandbox, the list beside it as given (none
-/// when empty), so that tests can change the list without touching the build's.
-std::string copy_of_strahl(const Sandbox& box, const std::string& list) {
+/// The executable alone in the sandbox's bin/, without the module the build has beside it.
+std::string lone_strahl(const Sandbox& box) {
     fs::create_directory(box.dir / "bin");
     fs::copy_file(STRAHL_EXECUTABLE, box.dir / "bin" / "strahl");
-    fs::copy_file(kBuildDir / "libstrahl-io.so", box.dir / "bin" / "libstrahl-io.so");
-    if (!list.empty()) box.write("bin/libstrahl-io.so.deps", list);
     return "bin/strahl";
 }
 
 }  // namespace
 
-TEST_CASE("image module: the build lists the libraries it loads, leaves first", "[module]") {
-    std::ifstream in(kBuildDir / "libstrahl-io.so.deps");
-    REQUIRE(in);
-    std::vector<std::string> list;
-    for (std::string line; std::getline(in, line);) list.push_back(line);
-    auto position = [&](const std::string& name) {
-        return std::find_if(list.begin(), list.end(),
-                            [&](const std::string& path) {
-                                return fs::path(path).filename().string().rfind(name, 0) == 0;
-                            }) -
-               list.begin();
-    };
-    // Hundreds, OpenImageIO among them after the library of its own that it needs.
-    CHECK(list.size() > 100);
-    const auto library = position("libOpenImageIO.so");
-    const auto util = position("libOpenImageIO_Util.so");
-    REQUIRE(library < static_cast<std::ptrdiff_t>(list.size()));
-    CHECK(util < library);
-    for (const std::string& path : list) {
-        INFO(path);
-        CHECK(fs::path(path).is_absolute());
+TEST_CASE("image module: PNG, PPM and PFM load no image library", "[module]") {
+    Sandbox box;
+    box.write("x.scene", kScene);
+    // The dynamic loader names every library it opens.
+    for (std::string command :
+         {"render x.scene -o x.png", "render x.scene -o x.ppm", "render x.scene -o x.pfm",
+          "render x.scene --aov depth -o d.png", "volume x.scene --map m.png --map-size 16"}) {
+        INFO(command);
+        Result r = box.run("LD_DEBUG=files " + strahl(command + " --quiet"));
+        REQUIRE(r.code == 0);
+        CHECK_THAT(r.err, Catch::Contains("libpng16"));  // the log is there
+        CHECK_THAT(r.err, !Catch::Contains("libstrahl-io"));
+        CHECK_THAT(r.err, !Catch::Contains("libOpenImageIO"));
+    }
+    // The other formats do load it.
+    for (std::string ext : {"exr", "jpg", "tif", "hdr"}) {
+        INFO(ext);
+        Result r = box.run("LD_DEBUG=files " + strahl("render x.scene --quiet -o x." + ext));
+        REQUIRE(r.code == 0);
+        CHECK_THAT(r.err, Catch::Contains("libstrahl-io.so"));
+        CHECK_THAT(r.err, Catch::Contains("libOpenImageIO"));
     }
 }
 
-TEST_CASE("image module: its libraries are opened before it", "[module]") {
+TEST_CASE("image module: without it, strahl writes its own formats and refuses the rest",
+          "[module]") {
     Sandbox box;
     box.write("x.scene", kScene);
-    Result r = box.run("LD_DEBUG=files " + strahl("render x.scene -o x.png --quiet"));
-    REQUIRE(r.code == 0);
-    // Loaded with the module, OpenImageIO would be opened as the module's first dependency.
-    const size_t library = opened_at(r.err, "libOpenImageIO.so");
-    const size_t module = opened_at(r.err, "libstrahl-io.so");
-    REQUIRE(library != std::string::npos);
-    REQUIRE(module != std::string::npos);
-    CHECK(library < module);
-}
-
-TEST_CASE("image module: without its list, or with a stale one, it loads as before", "[module]") {
-    const std::string list =
-        GENERATE(as<std::string>{}, "", "/nowhere/libgone.so.1\n\nnot a path\n");
-    Sandbox box;
-    box.write("x.scene", kScene);
-    Result r = box.run("./" + copy_of_strahl(box, list) + " render x.scene -o x.png --quiet");
-    INFO(r.err);
-    CHECK(r.code == 0);
-    CHECK(r.err.empty());
-    CHECK(box.exists("x.png"));
+    const std::string lone = "./" + lone_strahl(box);
+    for (std::string ext : {"png", "ppm", "pfm"}) {
+        INFO(ext);
+        Result r = box.run(lone + " render x.scene --quiet -o lone." + ext);
+        CHECK(r.code == 0);
+        CHECK(r.err.empty());
+        // The same bytes as the build's strahl, module beside it.
+        REQUIRE(box.run(strahl("render x.scene --quiet -o built." + ext)).code == 0);
+        CHECK(box.read("lone." + ext) == box.read("built." + ext));
+    }
+    const size_t files = box.file_count();
+    Result r = box.run(lone + " render x.scene --quiet -o x.exr");
+    CHECK(r.code == 1);
+    CHECK_THAT(r.err, Catch::StartsWith("strahl: error: cannot load the image module '"));
+    CHECK_THAT(r.err, Catch::Contains("libstrahl-io.so"));
+    CHECK(box.file_count() == files);  // no image, no temporary file
 }

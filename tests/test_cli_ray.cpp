@@ -2,8 +2,10 @@
 // as JSON, with the Probe; camera rays through a pixel against the render and its `object`
 // AOV; the segment categories; the SVG figure; and the input errors.
 #include <array>
+#include <bit>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -59,6 +61,40 @@ Ppm read_ppm(const std::string& bytes) {
 }
 
 /// Three objects and the background, small enough to check pixel by pixel.
+/// A colour PFM ("PF") as strahl writes it: width, height, scale -1 (little-endian), then RGB
+/// floats in rows from the bottom.
+struct Pfm {
+    int width = 0, height = 0;
+    std::string data;
+    /// Pixel (x, y), y counted from the top as in the render.
+    std::array<float, 3> at(int x, int y) const {
+        std::array<float, 3> rgb{};
+        const size_t row = static_cast<size_t>(height - 1 - y);
+        for (size_t c = 0; c < 3; ++c) {
+            const size_t at =
+                4 * (3 * (row * static_cast<size_t>(width) + static_cast<size_t>(x)) + c);
+            std::uint32_t bits = 0;
+            for (size_t i = 0; i < 4; ++i)
+                bits |= std::uint32_t{static_cast<unsigned char>(data[at + i])} << (8 * i);
+            rgb[c] = std::bit_cast<float>(bits);
+        }
+        return rgb;
+    }
+};
+
+Pfm read_pfm(const std::string& bytes) {
+    std::istringstream in(bytes);
+    std::string magic, scale;
+    Pfm p;
+    in >> magic >> p.width >> p.height >> scale;
+    REQUIRE(magic == "PF");
+    REQUIRE(scale == "-1.0");
+    in.get();  // the one whitespace byte before the samples
+    p.data.assign(std::istreambuf_iterator<char>(in), {});
+    REQUIRE(p.data.size() == 12 * static_cast<size_t>(p.width) * static_cast<size_t>(p.height));
+    return p;
+}
+
 std::string objects_scene(const std::string& camera) {
     return "image { width 40 height 30 samples 4 background 0.2 0.3 0.5 }\n" + camera +
            "\npoint_light { position 4 6 -5 }\n"
@@ -232,6 +268,29 @@ TEST_CASE("ray: --pixel is the ray of the object AOV, perspective and orthograph
     SECTION("orthographic") {
         check_against_object_aov(kOrthographic);
     }
+}
+
+TEST_CASE("ray: --pixel gives the very float a PFM render stores", "[ray]") {
+    Sandbox box;
+    box.write("s.scene", objects_scene(kPerspective));
+    REQUIRE(box.run(strahl("render s.scene -o linear.pfm --quiet")).code == 0);
+    Pfm linear = read_pfm(box.read("linear.pfm"));
+    REQUIRE(linear.width == 40);
+    REQUIRE(linear.height == 30);
+    int lit = 0;
+    for (auto [x, y] : {std::pair{20, 15}, {9, 14}, {31, 20}, {0, 0}, {39, 29}, {3, 27}}) {
+        INFO("pixel " << x << " " << y);
+        Result r = box.run(
+            strahl("ray s.scene --json --pixel " + std::to_string(x) + " " + std::to_string(y)));
+        REQUIRE(r.code == 0);
+        auto color = nlohmann::json::parse(r.out)["pixel"]["color"];
+        const std::array<float, 3> stored = linear.at(x, y);
+        for (size_t c = 0; c < 3; ++c) {
+            CHECK(color[c].get<double>() == static_cast<double>(stored[c]));
+            lit += stored[c] > 0.0f;
+        }
+    }
+    CHECK(lit > 3);  // not a black image, where any row order would agree
 }
 
 TEST_CASE("ray: --pixel traces the render's samples and gives the colour it writes", "[ray]") {

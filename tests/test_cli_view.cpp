@@ -88,9 +88,9 @@ TEST_CASE("view: without a display it is exit 1 with a hint, not a crash", "[vie
 TEST_CASE("view: other commands never load GLFW or OpenGL", "[view]") {
     Sandbox box;
     box.write("x.scene", kScene);
-    // The dynamic loader lists every library it opens. A render loads the image module (whose
-    // OpenImageIO brings GLVND's dispatch library along), never the window module or GLFW.
-    Result r = box.run("LD_DEBUG=files " + strahl("render x.scene -o x.png --quiet"));
+    // The dynamic loader lists every library it opens. A render to EXR loads the image module
+    // (whose OpenImageIO brings GLVND's dispatch library along), never the window module or GLFW.
+    Result r = box.run("LD_DEBUG=files " + strahl("render x.scene -o x.exr --quiet"));
     REQUIRE(r.code == 0);
     CHECK_THAT(r.err, Catch::Contains("libstrahl-io.so"));
     CHECK_THAT(r.err, !Catch::Contains("libstrahl-preview"));

@@ -1,5 +1,7 @@
 // Image files: every output format round-trips, 8-bit formats carry the sRGB curve, float
 // formats stay linear, region images keep their place, and writing never leaves half a file.
+#include <OpenImageIO/imageio.h>
+
 #include <algorithm>
 #include <bit>
 #include <catch2/catch.hpp>
@@ -13,6 +15,9 @@
 #include "core/diag.h"
 #include "io/image_formats.h"
 #include "io/image_io.h"
+#include "io/own_formats.h"
+#include "io/png_encoder.h"
+#include "io/pnm_encoder.h"
 
 namespace fs = std::filesystem;
 using namespace strahl;
@@ -40,6 +45,62 @@ Image gradient(int w, int h) {
         for (int x = 0; x < w; ++x)
             img.set(x, y, Color{x / double(w - 1), y / double(h - 1), 0.25});
     return img;
+}
+
+/// A frame of pixels that compress badly (a hash per channel), so a PNG of it needs several
+/// IDAT chunks, with values beyond [0, 1] at the corners (clamped in 8-bit formats).
+Image noise(int w, int h) {
+    Image img(w, h);
+    std::uint32_t state = 12345;
+    for (float& v : img.rgb) {
+        state = state * 1664525u + 1013904223u;
+        v = static_cast<float>(state >> 8) / static_cast<float>(1u << 24);
+    }
+    img.set(0, 0, Color{4.0, -0.5, 1e-6});
+    img.set(w - 1, h - 1, Color{1.5, 0.0, 0.999});
+    return img;
+}
+
+/// The same image written by OpenImageIO's own writer, with the settings strahl's PNG encoder
+/// mirrors (zlib level 3, the "sub" filter, OpenImageIO's PNG filter code 16).
+std::string written_by_openimageio(const fs::path& file, const Image& img) {
+    std::vector<unsigned char> bytes(img.rgb.size());
+    encode_srgb8(img.rgb, bytes.data());
+    OIIO::ImageSpec spec(img.width, img.height, 3, OIIO::TypeDesc::UINT8);
+    spec.x = img.x_origin;
+    spec.y = img.y_origin;
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("Software", "strahl");
+    spec.attribute("png:compressionLevel", 3);
+    spec.attribute("png:filter", 16);
+    auto out = OIIO::ImageOutput::create(file.string());
+    REQUIRE(out);
+    REQUIRE(out->open(file.string(), spec));
+    REQUIRE(out->write_image(OIIO::TypeDesc::UINT8, bytes.data()));
+    REQUIRE(out->close());
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+struct PngChunk {
+    std::string type, data;
+};
+
+std::uint32_t big_endian_u32(const std::string& bytes, size_t at) {
+    std::uint32_t v = 0;
+    for (size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+}
+
+std::vector<PngChunk> png_chunks(const std::string& file) {
+    REQUIRE(file.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+    std::vector<PngChunk> chunks;
+    for (size_t at = 8; at + 12 <= file.size();) {
+        const std::uint32_t size = big_endian_u32(file, at);
+        chunks.push_back({file.substr(at + 4, 4), file.substr(at + 8, size)});
+        at += 12 + size;
+    }
+    return chunks;
 }
 
 size_t files_in(const fs::path& dir) {
@@ -104,7 +165,7 @@ TEST_CASE("the table encoding of 8-bit output is the formula's, value for value"
 TEST_CASE("every output format round-trips", "[io]") {
     TempDir dir;
     Image img = gradient(17, 9);
-    for (std::string ext : {"png", "tif", "ppm", "bmp", "tga", "exr", "hdr", "jpg"}) {
+    for (std::string ext : {"png", "tif", "ppm", "pfm", "bmp", "tga", "exr", "hdr", "jpg"}) {
         INFO(ext);
         fs::path file = dir.path / ("image." + ext);
         write_image(file.string(), img);
@@ -124,6 +185,8 @@ TEST_CASE("every output format round-trips", "[io]") {
                 CHECK(std::abs(back.rgb[i] - img.rgb[i]) <= kLinearTolerance);
             else if (ext == "hdr")
                 CHECK(std::abs(back.rgb[i] - img.rgb[i]) <= kRgbeTolerance);
+            else if (ext == "pfm")
+                CHECK(back.rgb[i] == img.rgb[i]);
             else
                 CHECK(got == want);
         }
@@ -157,6 +220,121 @@ TEST_CASE("a region image records its place in the full frame", "[io]") {
         CHECK(read.y_origin == 8);
         CHECK(read.full_width == 64);
         CHECK(read.full_height == 48);
+    }
+}
+
+TEST_CASE("strahl's PNG and PPM are OpenImageIO's, byte for byte", "[io]") {
+    // A whole frame, a region of one (its oFFs), and a frame of several IDAT chunks.
+    TempDir dir;
+    Image region = gradient(8, 4);
+    region.x_origin = 16;
+    region.y_origin = 8;
+    region.full_width = 64;
+    region.full_height = 48;
+    for (const Image& img : {gradient(17, 9), region, noise(160, 120)}) {
+        INFO(img.width << "x" << img.height << " at " << img.x_origin << " " << img.y_origin);
+        CHECK(encode_png(img) == written_by_openimageio(dir.path / "oiio.png", img));
+        CHECK(encode_ppm(img) == written_by_openimageio(dir.path / "oiio.ppm", img));
+    }
+}
+
+TEST_CASE("strahl's PNG: sRGB chunks, its place in the frame, its pixels", "[io]") {
+    Image img = noise(160, 120);
+    img.x_origin = 30;
+    img.y_origin = 7;
+    img.full_width = 400;
+    img.full_height = 300;
+    const std::string file = encode_png(img);
+    std::vector<std::string> types;
+    for (const PngChunk& c : png_chunks(file))
+        if (types.empty() || types.back() != c.type || c.type != "IDAT") types.push_back(c.type);
+    CHECK(types == std::vector<std::string>{"IHDR", "gAMA", "sRGB", "cHRM", "oFFs", "tEXt", "tEXt",
+                                            "IDAT", "IEND"});
+    size_t idat = 0;
+    for (const PngChunk& c : png_chunks(file)) {
+        INFO(c.type);
+        if (c.type == "IHDR") {
+            CHECK(big_endian_u32(c.data, 0) == 160);
+            CHECK(big_endian_u32(c.data, 4) == 120);
+            CHECK(c.data.substr(8) == std::string("\x08\x02\0\0\0", 5));  // 8-bit RGB
+        }
+        if (c.type == "gAMA") CHECK(big_endian_u32(c.data, 0) == 45455);  // 1/2.2, sRGB's
+        if (c.type == "sRGB") CHECK(c.data == "\x03");                    // absolute colorimetric
+        if (c.type == "cHRM") {
+            // sRGB's white point and primaries, in units of 1e-5.
+            const std::uint32_t want[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+            for (size_t i = 0; i < 8; ++i) CHECK(big_endian_u32(c.data, 4 * i) == want[i]);
+        }
+        if (c.type == "oFFs") {
+            CHECK(big_endian_u32(c.data, 0) == 30);
+            CHECK(big_endian_u32(c.data, 4) == 7);
+            CHECK(c.data.substr(8) == std::string("\0", 1));  // in pixels
+        }
+        if (c.type == "IDAT") ++idat;
+        if (c.type == "IDAT" && idat == 1) CHECK(c.data.size() == 8192);  // libpng's buffer
+    }
+    CHECK(idat > 1);
+    const std::string text = file.substr(0, file.find("IDAT"));
+    CHECK_THAT(text, Catch::Contains(std::string("tEXtoiio:ColorSpace\0sRGB", 24)));
+    CHECK_THAT(text, Catch::Contains(std::string("tEXtSoftware\0strahl", 19)));
+
+    // Decoded by OpenImageIO: the very bytes encode_srgb8 gives, at the region's place.
+    TempDir dir;
+    const fs::path path = dir.path / "own.png";
+    write_own_format(path.string(), *find_format(path.string()), img);
+    Image back = read_image(path.string());
+    REQUIRE(back.width == 160);
+    REQUIRE(back.height == 120);
+    CHECK(back.x_origin == 30);
+    CHECK(back.y_origin == 7);
+    int differ = 0;
+    for (size_t i = 0; i < img.rgb.size(); ++i)
+        differ += encode_srgb8(back.rgb[i]) != encode_srgb8(img.rgb[i]);
+    CHECK(differ == 0);
+}
+
+TEST_CASE("PPM and PFM: their headers, row order and values", "[io]") {
+    Image img = noise(5, 3);
+    img.set(1, 2, Color{-2.5, 1e30, 0.1});  // bottom row: PFM keeps any float
+    const std::string ppm = encode_ppm(img);
+    REQUIRE(ppm.size() == 11 + 5 * 3 * 3);
+    CHECK(ppm.substr(0, 11) == "P6\n5 3\n255\n");
+    CHECK(static_cast<unsigned char>(ppm[11]) == 255);  // (0, 0) first: 4.0 clamped
+    CHECK(static_cast<unsigned char>(ppm[12]) == 0);
+
+    const std::string pfm = encode_pfm(img);
+    const std::string header = "PF\n5 3\n-1.0\n";
+    REQUIRE(pfm.size() == header.size() + 5 * 3 * 3 * 4);
+    CHECK(pfm.substr(0, header.size()) == header);
+    // The bottom row first, little-endian.
+    auto value = [&](size_t k) {
+        std::uint32_t bits = 0;
+        for (size_t i = 0; i < 4; ++i)
+            bits |= std::uint32_t{static_cast<unsigned char>(pfm[header.size() + 4 * k + i])}
+                    << (8 * i);
+        return std::bit_cast<float>(bits);
+    };
+    CHECK(value(3) == -2.5f);
+    CHECK(value(4) == 1e30f);
+    CHECK(value(5) == 0.1f);
+    const size_t top_left = 2 * 5 * 3;
+    CHECK(value(top_left) == 4.0f);
+    CHECK(value(top_left + 1) == -0.5f);
+    CHECK(value(top_left + 2) == 1e-6f);
+
+    // OpenImageIO reads both back: PFM's floats exactly, in the render's row order.
+    TempDir dir;
+    for (std::string ext : {"ppm", "pfm"}) {
+        INFO(ext);
+        const fs::path path = dir.path / ("x." + ext);
+        write_image(path.string(), img);
+        Image back = read_image(path.string());
+        REQUIRE(back.rgb.size() == img.rgb.size());
+        int differ = 0;
+        for (size_t i = 0; i < img.rgb.size(); ++i)
+            differ += ext == "pfm" ? back.rgb[i] != img.rgb[i]
+                                   : encode_srgb8(back.rgb[i]) != encode_srgb8(img.rgb[i]);
+        CHECK(differ == 0);
     }
 }
 

@@ -7,7 +7,7 @@ packages=(
     # build: python3 writes the manual page, dpkg-dev's dpkg-shlibdeps the package's dependencies
     build-essential cmake ninja-build pkg-config git clang-format python3 dpkg-dev
     # libraries
-    libglm-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
+    libglm-dev libpng-dev libopenimageio-dev libfmt-dev libcli11-dev nlohmann-json3-dev libtbb-dev
     libtinyobjloader-dev libglfw3-dev libgl-dev
     # tests: Catch2, OpenImageIO's command-line tools (oiiotool, idiff), script (a terminal for
     # the progress-bar test), a virtual display, xdotool (clicks in strahl view), xmllint (the

@@ -16,7 +16,7 @@
 #include "core/parallel.h"
 #include "core/worker_pool.h"
 #include "io/image_formats.h"
-#include "io/image_module.h"
+#include "io/save_image.h"
 #include "render/aov.h"
 #include "render/render.h"
 #include "scene/load.h"
@@ -61,11 +61,11 @@ Region parse_region(const std::vector<int>& v, int width, int height) {
 int run_render(const RenderArgs& args) {
     std::string output = args.output.empty() ? default_output(args.scene) : args.output;
     check_output_path(output);
-    // The image library loads on a spare core while the scene is read, its tree built and its
-    // pixels rendered. The render's threads are made first: while the loader maps the library,
-    // making a thread would wait for it.
+    // For a format strahl does not encode itself, the image library loads in the background
+    // while the scene is read, its tree built and its pixels rendered. The render's threads are
+    // made first: while the loader maps the library, making a thread would wait for it.
     reserve_workers(worker_count(args.threads));
-    start_loading_image_module();
+    prepare_image_output(output);
 
     auto load_start = std::chrono::steady_clock::now();
     std::vector<std::string> warnings;
@@ -106,13 +106,13 @@ int run_render(const RenderArgs& args) {
                        "the finished tiles)\n");
             return kInterruptedExit;
         }
-        write_image_via_module(output, result.image);
+        save_image(output, result.image);
         fmt::print(stderr, "strahl: interrupted: wrote the finished tiles to {}\n", output);
         return kInterruptedExit;
     }
 
     auto write_start = std::chrono::steady_clock::now();
-    write_image_via_module(output, result.image);
+    save_image(output, result.image);
     double write_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count();
 

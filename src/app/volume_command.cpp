@@ -21,7 +21,7 @@
 #include "core/parallel.h"
 #include "core/worker_pool.h"
 #include "io/image_formats.h"
-#include "io/image_module.h"
+#include "io/save_image.h"
 #include "scene/load.h"
 #include "volume/map_image.h"
 #include "volume/measure.h"
@@ -361,9 +361,10 @@ int run_volume(VolumeArgs& a) {
                 central ? "central" : "parallel"));
     }
     if (!a.map.empty()) {
-        // Threads first: while the loader maps the image library, making one would wait.
+        // Threads first: while the loader maps the image library (for a format strahl does
+        // not encode itself), making one would wait.
         reserve_workers(worker_count(q.threads));
-        start_loading_image_module();
+        prepare_image_output(a.map);
     }
     for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);
 
@@ -382,7 +383,7 @@ int run_volume(VolumeArgs& a) {
         return kInterruptedExit;
     }
     bar.finish();
-    if (report.map) write_image_via_module(a.map, map_image(*report.map));
+    if (report.map) save_image(a.map, map_image(*report.map));
 
     if (a.json)
         print_json(a, report);

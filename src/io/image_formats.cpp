@@ -16,11 +16,14 @@ namespace strahl {
 
 namespace {
 
+constexpr Encoder kLibrary = Encoder::image_library;
 constexpr std::array kFormats{
-    FormatInfo{"png", false}, FormatInfo{"jpg", false},  FormatInfo{"jpeg", false},
-    FormatInfo{"tif", false}, FormatInfo{"tiff", false}, FormatInfo{"ppm", false},
-    FormatInfo{"bmp", false}, FormatInfo{"tga", false},  FormatInfo{"exr", true},
-    FormatInfo{"hdr", true},
+    FormatInfo{"png", false, Encoder::png}, FormatInfo{"jpg", false, kLibrary},
+    FormatInfo{"jpeg", false, kLibrary},    FormatInfo{"tif", false, kLibrary},
+    FormatInfo{"tiff", false, kLibrary},    FormatInfo{"ppm", false, Encoder::ppm},
+    FormatInfo{"pfm", true, Encoder::pfm},  FormatInfo{"bmp", false, kLibrary},
+    FormatInfo{"tga", false, kLibrary},     FormatInfo{"exr", true, kLibrary},
+    FormatInfo{"hdr", true, kLibrary},
 };
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The image formats strahl writes and how their pixels are encoded. Needs no image library, so
-// the command line can check an output path before any work, without loading OpenImageIO.
+// the command line checks an output path, and knows whether it needs OpenImageIO, before any
+// work.
 #pragma once
 
 #include <span>
@@ -10,9 +11,14 @@
 
 namespace strahl {
 
+/// Who encodes a format's files: strahl itself (io/png_encoder.h, io/pnm_encoder.h) or
+/// OpenImageIO, through the image module (io/image_module.h).
+enum class Encoder { png, ppm, pfm, image_library };
+
 struct FormatInfo {
     std::string_view extension;  ///< lower case, without the dot
     bool linear;                 ///< float and linear (true) or 8-bit sRGB (false)
+    Encoder encoder;
 };
 
 /// The format a path's extension names (case-insensitive), or nullptr.
@@ -27,7 +33,7 @@ void check_output_format(const std::string& path);
 /// folder gone by the time of the write is the write's failure.)
 void check_output_path(const std::string& path);
 
-/// The formats strahl writes, for --help: "png jpg jpeg tif tiff ppm bmp tga exr hdr".
+/// The formats strahl writes, for --help: "png jpg jpeg tif tiff ppm pfm bmp tga exr hdr".
 std::string supported_output_formats();
 
 /// The 8-bit value strahl writes for a linear value: round(255 · sRGB(clamp(v, 0, 1))).

@@ -1,4 +1,5 @@
-// Writing and reading image files through OpenImageIO.
+// Writing and reading image files through OpenImageIO (strahl's own formats through their own
+// encoders).
 #include "io/image_io.h"
 
 #include <OpenImageIO/filesystem.h>
@@ -18,6 +19,7 @@
 #include "core/diag.h"
 #include "core/file_output.h"
 #include "io/image_formats.h"
+#include "io/own_formats.h"
 
 namespace strahl {
 
@@ -26,10 +28,9 @@ namespace {
 namespace fs = std::filesystem;
 
 /// Whether the format's encoder writes into memory here. The encoders' own file handling
-/// misses write errors (PNG reports success for a file cut short by a full disk, libjpeg
-/// exits the process), so they encode into memory and write_file_atomically writes the file. TIFF
-/// is the exception: OpenImageIO 2.4's TIFF writer leaves out the image directory when it writes to
-/// memory, and its file writes do report errors.
+/// misses write errors (libjpeg exits the process), so they encode into memory and
+/// write_file_atomically writes the file. TIFF is the exception: OpenImageIO 2.4's TIFF writer
+/// leaves out the image directory when it writes to memory, and its file writes do report errors.
 bool encodes_in_memory(const FormatInfo& format) {
     return format.extension != "tif" && format.extension != "tiff";
 }
@@ -39,6 +40,10 @@ bool encodes_in_memory(const FormatInfo& format) {
 void write_image(const std::string& path, const Image& image) {
     check_output_format(path);
     const FormatInfo* format = find_format(path);
+    if (is_own_format(*format)) {
+        write_own_format(path, *format, image);
+        return;
+    }
 
     OIIO::ImageSpec spec(image.width, image.height, 3,
                          format->linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
@@ -53,12 +58,6 @@ void write_image(const std::string& path, const Image& image) {
     if (format->extension == "exr") spec.set_format(OIIO::TypeDesc::HALF);
     if (format->extension == "jpg" || format->extension == "jpeg")
         spec.attribute("Compression", "jpeg:95");
-    if (format->extension == "png") {
-        // Level 3 and the "up" filter on every row (libpng's PNG_FILTER_UP): faster to encode
-        // than libpng's adaptive filter choice, and a render's file comes out smaller as well.
-        spec.attribute("png:compressionLevel", 3);
-        spec.attribute("png:filter", 16);
-    }
 
     std::vector<unsigned char> bytes;
     const void* pixels = image.rgb.data();

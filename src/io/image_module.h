@@ -1,6 +1,8 @@
-// The executable's way to OpenImageIO: its ~270 shared libraries take 0.2-0.4 s to load, so
-// strahl loads the image module (libstrahl-io.so, beside the executable) on a background thread,
-// at a lower priority than the render, and only waits for it when the image is written.
+// The executable's way to OpenImageIO, for the formats strahl does not encode itself (JPEG,
+// TIFF, BMP, Targa, EXR, Radiance HDR): its ~260 shared libraries take 0.16-0.2 s and ~100 MiB
+// to load, so the executable does not link them. It loads the image module (libstrahl-io.so,
+// found by core/module_file.h) on a background thread once the output's format is known to
+// need it, and waits for it only when the image is written.
 #pragma once
 
 #include <string>
@@ -14,7 +16,7 @@ void start_loading_image_module();
 
 /// Whether the module was ever started loading (and so sits in the process, or soon will):
 /// the process then ends without the normal exit, which would wait for a load in progress and
-/// then run the destructors of the ~260 libraries it brought (about 8 ms), for nothing.
+/// then run the destructors of the libraries it brought (about 8 ms), for nothing.
 bool image_module_started();
 
 /// Whether the module is still loading.

@@ -17,7 +17,7 @@
 #include "explain/explanation.h"
 #include "intersect/scene_bvh.h"
 #include "io/image_formats.h"
-#include "io/image_module.h"
+#include "io/save_image.h"
 #include "preview/camera_controls.h"
 #include "preview/camera_statement.h"
 #include "preview/progressive.h"
@@ -85,7 +85,7 @@ struct Viewer {
 
     fs::file_time_type mtime;
     Clock::time_point next_watch;
-    bool image_module_started = false;
+    bool image_output_prepared = false;
     bool done = false;  ///< scripted: the last step asked for has been shown
 };
 
@@ -173,7 +173,7 @@ std::string save_path(const ViewerOptions& options) {
 
 void save(Viewer& v, const std::string& path) {
     if (!v.shown) throw RuntimeFailure("there is no image yet to write to '" + path + "'");
-    write_image_via_module(path, v.shown->image);
+    save_image(path, v.shown->image);
     const Frame& f = *v.shown;
     fmt::print("wrote {} ({}x{}{})\n", path, f.image.width, f.image.height,
                f.thickness ? ", thickness map" : fmt::format(", {} spp", f.samples));
@@ -274,10 +274,12 @@ void on_frame(Viewer& v, Frame frame) {
             v.done = true;
     }
     show(v, std::move(frame));
-    // The input is good and the window is up: load the image library while the render runs.
-    if (!v.image_module_started) {
-        start_loading_image_module();
-        v.image_module_started = true;
+    // The input is good and the window is up: where an image it may write needs the image
+    // library, load it while the render runs.
+    if (!v.image_output_prepared) {
+        prepare_image_output(save_path(v.options));
+        if (!v.options.screenshot.empty()) prepare_image_output(v.options.screenshot);
+        v.image_output_prepared = true;
     }
 }
 
