@@ -291,6 +291,10 @@ TEST_CASE("strahl's PNG: sRGB chunks, its place in the frame, its pixels", "[io]
     for (size_t i = 0; i < img.rgb.size(); ++i)
         differ += encode_srgb8(back.rgb[i]) != encode_srgb8(img.rgb[i]);
     CHECK(differ == 0);
+
+    // libpng's complaints reach the message: an image without pixels has no PNG.
+    CHECK_THROWS_WITH(encode_png(Image(0, 3)),
+                      Catch::StartsWith("PNG encoder: Image width is zero"));
 }
 
 TEST_CASE("PPM and PFM: their headers, row order and values", "[io]") {

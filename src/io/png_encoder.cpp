@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include <csetjmp>
+#include <cstdio>
 #include <cstring>
 #include <new>
 #include <vector>
@@ -89,10 +90,10 @@ std::string encode_png(const Image& image) {
     e.out = &out;
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &e, on_message, on_warning);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
+    if (!info) std::snprintf(e.error, sizeof e.error, "out of memory");
     const bool ok = info && encode(png, info, image, rows.data(), e);
     png_destroy_write_struct(&png, info ? &info : nullptr);
-    if (!ok)
-        throw RuntimeFailure(std::string("PNG encoder: ") + (info ? e.error : "out of memory"));
+    if (!ok) throw RuntimeFailure(std::string("PNG encoder: ") + e.error);
     return out;
 }
 
