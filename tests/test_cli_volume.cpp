@@ -120,6 +120,8 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
             {"--camera scene --distance 5", "--distance sizes a fitted view"},
             {"--distance 5", "add --projection central"},
             {"--split 3", "add --adaptive"},
+            {"--views 3 --dir 0 0 1", "--views 3 takes 3 fixed directions"},
+            {"--exact 4.2", "add --convergence"},
         };
         for (const auto& [flags, message] : refused) {
             CAPTURE(flags);
@@ -130,8 +132,10 @@ TEST_CASE("volume: guard rails exit 2 with a hint, and write nothing", "[volume]
             CHECK(r.out.empty());
         }
         // Where they agree or apply, the same flags are taken.
-        for (const char* flags : {"--camera scene --projection central",
-                                  "--projection central --distance 5", "--adaptive --split 3"})
+        for (const char* flags :
+             {"--camera scene --projection central", "--projection central --distance 5",
+              "--adaptive --split 3", "--views 1 --dir 0 0 1", "--views 3",
+              "--exact 4.2 --convergence"})
             CHECK(box.run(strahl(std::string("volume camera.scene --rays 32 -q ") + flags)).code ==
                   0);
     }

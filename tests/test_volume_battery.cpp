@@ -90,8 +90,8 @@ TEST_CASE("volume battery: no bias that every shifted lattice shares", "[volume]
     // Sixteen lattices make a tight bar, so a bias they all share stands out: central rays weighed
     // by their cell's solid angle (not the density where they cross) were 21 bars off here, and
     // refinement choosing its cells from the lattice it refines 1772 bars on the box.
-    Scene box = load_scene_from_string("box { min 0 0 0  max 2 1 0.5 }\n", "box.scene", nullptr,
-                                       false);
+    Scene box =
+        load_scene_from_string("box { min 0 0 0  max 2 1 0.5 }\n", "box.scene", nullptr, false);
     Scene hollow = load_scene_from_string(
         "difference { box { min -0.5 -0.5 -0.5  max 0.5 0.5 0.5 }\n"
         "  sphere { center 0 0 0  radius 0.6 } }\n",
@@ -113,5 +113,20 @@ TEST_CASE("volume battery: no bias that every shifted lattice shares", "[volume]
         CHECK(std::abs(a.volume - 1.0) <= 3.0 * a.std_error);
         VolumeReport h = measure_volume(hollow, adaptive);
         CHECK(std::abs(h.volume - hollow_volume) <= 3.0 * h.std_error);
+    }
+    // Few rays per side: a cell is then wider than the window's margin, and a refined cell
+    // reaching into the solid with its own ray outside the window must still be cast (it was
+    // not: 5 to 6 bars low, every time).
+    Scene cube =
+        load_scene_from_string("box { min 0 0 0  max 1 1 1 }\n", "cube.scene", nullptr, false);
+    VolumeRequest coarse;
+    coarse.adaptive = true;
+    coarse.direction = Vec3{0, 0, 1};
+    coarse.replicas = 64;
+    for (int rays : {12, 16, 20}) {
+        INFO(rays << " rays per side");
+        coarse.rays = rays;
+        VolumeReport a = measure_volume(cube, coarse);
+        CHECK(std::abs(a.volume - 1.0) <= 3.0 * a.std_error);
     }
 }

@@ -67,6 +67,11 @@ void check_flags_apply(const VolumeArgs& a) {
     if (!q.adaptive && a.split_flag->count() > 0)
         throw InputError(
             "--split sets how --adaptive refines a cell: add --adaptive, or leave it out");
+    if (q.views > 1 && !a.dir.empty())
+        throw InputError(fmt::format(
+            "--views {} takes {} fixed directions (the default one, then a spiral), and --dir "
+            "sets the one direction of a single view: leave out one of them",
+            q.views, q.views));
 }
 
 SegmentCategory category(int i) {
@@ -333,6 +338,10 @@ int run_volume(VolumeArgs& a) {
             "--exact must be a positive volume from {:.3g} up (a number relative errors can be "
             "taken against), got {}",
             std::numeric_limits<double>::min(), *a.exact));
+    if (a.exact && a.convergence.empty())
+        throw InputError(
+            "--exact gives the true volume for the errors of the convergence table: add "
+            "--convergence, or leave it out");
     if (!a.map.empty()) {
         check_output_path(a.map);
         // A square map is the largest: its values (8 bytes a pixel) and the image of them.

@@ -351,6 +351,16 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
             Scratch& s = scratch[static_cast<size_t>(worker)];
             RowResult& row = results[r];
             auto [begin, end] = lattice.row_range(r);
+            // A refined cell is cast where any of its sub-cells may lie in the window, not
+            // only where this lattice's one ray does: a cell wider than the window's margin
+            // can reach into the solid with its ray outside, and its sub-rays inside were
+            // lost (a unit box at 16 rays per side measured 5 bars low).
+            int first = begin, last = end;
+            if (options.refine) {
+                first = std::min(first, options.refine->begin[r]);
+                last = std::max(last, options.refine->begin[r] +
+                                          static_cast<int>(options.refine->cells[r].size()));
+            }
             // Neighbours along the row walk the trees together, then add up in order.
             std::vector<Pending> pending;
             auto flush = [&] {
@@ -359,9 +369,10 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
                 });
                 pending.clear();
             };
-            for (int i = begin; i < end; ++i) {
+            for (int i = first; i < last; ++i) {
                 const std::uint64_t cell = r * (1ull << 32) + static_cast<std::uint32_t>(i);
                 const bool refine = options.refine && options.refine->refined(r, i);
+                if (!refine && (i < begin || i >= end)) continue;  // its ray is outside
                 const int n = refine ? split : 1;
                 const int quarter = (i & 1) + 2 * static_cast<int>(r & 1);
                 row.refined += refine ? 1 : 0;
