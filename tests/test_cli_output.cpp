@@ -59,13 +59,15 @@ TEST_CASE("output: a write that breaks off keeps the old image and leaves no tem
           "[output]") {
     Sandbox box;
     box.write("s.scene", kScene);
-    const char* olds[] = {"old.png", "old.jpg", "old.tif", "old.exr", "map.png"};
+    const char* olds[] = {"old.png", "old.ppm", "old.pfm", "old.jpg",
+                          "old.tif", "old.exr", "map.png"};
     for (const char* name : olds) box.write(name, kOld);
     // A file-size limit of 1 KB makes every write fail part-way, as a full disk would. Before
     // images were encoded in memory, PNG reported success for the cut-off file (which then
     // replaced the old one) and libjpeg ended the process, leaving its temporary file behind.
     // strahl must report it (exit 1), not be killed by SIGXFSZ.
-    for (const char* command : {"render s.scene -q -o old.png", "render s.scene -q -o old.jpg",
+    for (const char* command : {"render s.scene -q -o old.png", "render s.scene -q -o old.ppm",
+                                "render s.scene -q -o old.pfm", "render s.scene -q -o old.jpg",
                                 "render s.scene -q -o old.tif", "render s.scene -q -o old.exr",
                                 "volume s.scene -q --map map.png"}) {
         CAPTURE(command);
@@ -73,12 +75,12 @@ TEST_CASE("output: a write that breaks off keeps the old image and leaves no tem
         CHECK(r.code == 1);
         CHECK_THAT(r.err, Catch::StartsWith("strahl: error: cannot write"));
         for (const char* name : olds) CHECK(box.read(name) == kOld);
-        CHECK(box.file_count() == 6);  // no temporary file left
+        CHECK(box.file_count() == 8);  // no temporary file left
     }
     // Without the limit the same commands replace the old files whole.
     REQUIRE(box.run(strahl("render s.scene -q -o old.png")).code == 0);
     CHECK(box.read("old.png").substr(1, 3) == "PNG");
-    CHECK(box.file_count() == 6);
+    CHECK(box.file_count() == 8);
 }
 
 TEST_CASE("output: a report that cannot reach stdout is exit 1 with the reason", "[output]") {
