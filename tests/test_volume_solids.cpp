@@ -446,6 +446,23 @@ TEST_CASE("volume solids: what the error bar cannot see is warned about", "[volu
                                    "  cylinder { base 1.5 0 0  top 1.5 0 3  radius 0.2 } }\n"),
                            "so thin"));
     }
+    SECTION("a disc of a union seen edge on, tilted across the window's axes") {
+        // Its outline is a thin strip along the window's diagonal, whose axis-parallel box
+        // holds thousands of cells: the smallest rectangle round it holds less than one.
+        VolumeRequest req;
+        req.direction = Vec3{1, 0, 0};
+        const char* scene =
+            "union { sphere { center 0 0 0  radius 1 }\n"
+            "  cylinder { base 0 0 0  top 0 0 1e-6  radius 2  rotate 1 0 0 45  "
+            "translate 0 3.2 0 } }\n";
+        CHECK(warned(measure(scene, req), "the cylinder that is part 2 of the union"));
+        // A disc of some thickness, tilted the same way, is crossed by many rays.
+        CHECK_FALSE(warned(measure("union { sphere { center 0 0 0  radius 1 }\n"
+                                   "  cylinder { base 0 0 0  top 0 0 0.2  radius 2  "
+                                   "rotate 1 0 0 45  translate 0 3.2 0 } }\n",
+                                   req),
+                           "so thin"));
+    }
     SECTION("a box far from the origin for its size") {
         VolumeRequest req;
         req.direction = Vec3{0, 0, 1};

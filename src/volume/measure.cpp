@@ -289,15 +289,40 @@ void warn_sparse(const Scene& selected, const Level& top, VolumeReport& report) 
             : ""));
 }
 
-/// The rays a box of parts of the shape could be crossed by at most in the view: the area of its
-/// outline's bounding rectangle (on the window, or on the image plane) over a cell's.
+/// The smallest area of a rectangle holding the shape's outline on the plane spanned by right
+/// and up, its sides turned by any angle: a thin strip lying across the window's axes has a
+/// small one, though its axis-parallel box is large. Searched on a grid of angles, then in
+/// ever finer grids round the best (an outline's area is at most the rectangle's, whichever
+/// angle the search ends at).
+double smallest_outline_rectangle(const Shape& part, const Vec3& right, const Vec3& up) {
+    auto area = [&](double angle) {
+        const Vec3 u = std::cos(angle) * right + std::sin(angle) * up;
+        const Vec3 v = -std::sin(angle) * right + std::cos(angle) * up;
+        double w = support(part, u).reach + support(part, -u).reach;
+        double h = support(part, v).reach + support(part, -v).reach;
+        return w * h;
+    };
+    constexpr int kSteps = 90;  // over a quarter turn, which repeats the rectangles
+    double best_angle = 0.0, best = area(0.0), step = 0.5 * kPi / kSteps;
+    for (int k = 1; k < kSteps; ++k)
+        if (double a = area(k * step); a < best) best = a, best_angle = k * step;
+    for (int round = 0; round < 5; ++round) {
+        const double centre = best_angle;
+        step /= 10.0;
+        for (int k = -10; k <= 10; ++k)
+            if (double a = area(centre + k * step); a < best)
+                best = a, best_angle = centre + k * step;
+    }
+    return best;
+}
+
+/// The rays a box of parts of the shape could be crossed by at most in the view: the area of the
+/// smallest rectangle round its outline on the window (parallel), or of its box's outline's
+/// bounding rectangle on the image plane (central), over a cell's.
 double rays_at_most(const Shape& part, const VolumeView& view, int rays) {
     const double cell = 2.0 * std::max(view.half_width, view.half_height) / rays;
-    if (view.projection == VolumeProjection::parallel) {
-        double w = support(part, view.right).reach + support(part, -view.right).reach;
-        double h = support(part, view.up).reach + support(part, -view.up).reach;
-        return w * h / (cell * cell);
-    }
+    if (view.projection == VolumeProjection::parallel)
+        return smallest_outline_rectangle(part, view.right, view.up) / (cell * cell);
     Vec2 lo{kInfinity}, hi{-kInfinity};
     for (const Vec3& c : bounds(part).corners()) {
         Vec3 q = c - view.origin;
@@ -510,9 +535,10 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
             "of its own: --replicas gives independent ones)";
     if (one_estimate)
         report.warnings.push_back(
-            "the error bar of one lattice is a guide, and can miss the error (for a solid of "
-            "even thickness seen along an axis its halves can agree exactly); use --replicas 4 "
-            "or more for one that covers it");
+            "the error bar of one lattice is a guide, and can miss the error: its four halves "
+            "are not independent, and they agree exactly where the solid looks alike from "
+            "each (a solid of even thickness seen along an axis, a symmetric solid under "
+            "--lattice aligned); use --replicas 4 or more for one that covers it");
     if (per_level == 2)
         report.warnings.push_back(
             "the error bar is the spread of only two estimates, a rough guide: the true error "
