@@ -177,9 +177,9 @@ add_dependencies(strahl strahl_io_module)
 if(STRAHL_BUILD_PREVIEW)
     add_dependencies(strahl strahl_preview_module)
 endif()
-# Bind every symbol at start-up: while the image module loads, the dynamic loader holds its
-# lock, and a worker thread's first call through a lazily bound PLT entry (libm's pow, say)
-# would wait for the whole load.
+# Bind every symbol at start-up: while the image module loads beside a render (for the formats
+# strahl does not encode itself), the dynamic loader holds its lock, and a worker thread's first
+# call through a lazily bound PLT entry (libm's pow, say) would wait for the whole load.
 target_link_options(strahl PRIVATE -Wl,-z,now)
 target_compile_definitions(strahl PRIVATE STRAHL_VERSION="${PROJECT_VERSION}")
 # build/<preset>/strahl, where the README and the tools/ scripts expect it.
