@@ -18,8 +18,8 @@ namespace strahl {
 namespace {
 
 /// zlib level 3 and the "sub" filter (each byte less the one a pixel to its left) on every
-/// row: faster to encode than libpng's adaptive filter choice at its default level, and a
-/// render's file comes out smaller as well.
+/// row: faster to encode than libpng's defaults (level 6, a filter chosen row by row), for a
+/// file about 3 % larger (SPD balls at 800x800: 519 against 502 KB).
 constexpr int kZlibLevel = 3;
 constexpr int kRowFilter = PNG_FILTER_SUB;
 
