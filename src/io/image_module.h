@@ -1,5 +1,5 @@
 // The executable's way to OpenImageIO, for the formats strahl does not encode itself (JPEG,
-// TIFF, BMP, Targa, EXR, Radiance HDR): its ~260 shared libraries take 0.16-0.2 s and ~115 MiB
+// TIFF, BMP, Targa, EXR, Radiance HDR): its ~260 shared libraries take ~0.35 s of CPU and ~115 MiB
 // to load, so the executable does not link them. It loads the image module (libstrahl-io.so,
 // found by core/module_file.h) on a background thread once the output's format is known to
 // need it, and waits for it only when the image is written.
