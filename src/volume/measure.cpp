@@ -285,7 +285,7 @@ void warn_sparse(const Scene& selected, const Level& top, VolumeReport& report) 
         top.fewest[fewest], sparse == 1 ? "its" : "their",
         top.fewest[fewest] == 0
             ? ", and a solid no ray crossed is empty or thinner than the rays: then it is "
-              "missing from the estimate"
+              "missing from the estimate (a cavity missed leaves it too large)"
             : ""));
 }
 
@@ -606,9 +606,11 @@ VolumeReport measure_volume(const Scene& scene, const VolumeRequest& req) {
         std::abs(report.signed_volume - report.volume) >
             std::max(3.0 * report.std_error, kOverlapNoteRel * std::abs(report.volume)))
         report.notes.push_back(fmt::format(
-            "the solids overlap: counted once the volume is {:.9g}, the sum of the solids (what "
-            "the divergence theorem gives a mesh) is {:.9g}{}",
-            report.volume, report.signed_volume,
+            "the solids overlap: counted once the volume is {:.9g}, the sum of the solids{} is "
+            "{:.9g}{}",
+            report.volume,
+            scene.meshes.empty() ? "" : " (what the divergence theorem gives a mesh)",
+            report.signed_volume,
             scene.meshes.empty() ? "" : " (overlapping shells, or a mesh that cuts itself)"));
     if (req.map_size > 0) {
         // The map is a picture of everything measured, in one view: the first.

@@ -289,7 +289,8 @@ void take_shells(const Scene& scene, std::size_t o, Origin& origin, SolidSelecti
                                    : fmt::format("{} of the {} shells of {}", open_shells, shells,
                                                  mesh_name(scene, *origin.mesh)),
              fmt::format("{} not close: {} edges belong to one triangle only (holes)",
-                         open_shells == 1 ? "it does" : "they do", open_edges),
+                         open_shells == 1 || open_shells == shells ? "it does" : "they do",
+                         open_edges),
              origin.mesh->loc, open_triangles, open_edges});
 }
 
