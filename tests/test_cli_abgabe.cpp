@@ -62,13 +62,14 @@ TEST_CASE("abgabe: a number that strahl no longer prints is found", "[docs]") {
     Sandbox box;
     require_tool(box, "/usr/bin/python3", "python3");
     std::string page = test_files::read_text(kRoot / "docs" / "abgabe.md");
-    // The category counts of the torus: change the last digit of the first count in the part.
+    // The category counts of the torus: change the last digit of the first count in the part
+    // (its thousands grouped by a narrow no-break space, three bytes in UTF-8).
     const std::string marker = "<!-- abgabe:categories -->";
     size_t part = page.find(marker);
     REQUIRE(part != std::string::npos);
     std::smatch m;
     std::string rest = page.substr(part);
-    REQUIRE(std::regex_search(rest, m, std::regex(R"(\| (\d[\d,]*) \|)")));
+    REQUIRE(std::regex_search(rest, m, std::regex(R"(\| (\d[^ |]*) \|)")));
     size_t digit = part + static_cast<size_t>(m.position(1) + m.length(1)) - 1;
     page[digit] = page[digit] == '9' ? '0' : static_cast<char>(page[digit] + 1);
     box.write("abgabe.md", page);
