@@ -188,7 +188,7 @@ cylinder { base 0 5 0  top 1 5 0  radius 0.5  open  rotate 0 1 0 30 }
          })
         CHECK_THAT(open.out, Catch::Contains(note));
     const std::pair<const char*, const char*> refused[] = {
-        {"wedge", "wedge.scene:1:1: error: the intersection at wedge.scene:1:1 is unbounded"},
+        {"wedge", "wedge.scene:1:1: error: the intersection at wedge.scene:1:1 has no bound"},
         {"pipe", "pipe.scene:1:1: error: the cylinder at pipe.scene:1:1 is unbounded"},
         {"named", "named.scene:1:1: error: the cylinder 'pipe' is unbounded"},
     };

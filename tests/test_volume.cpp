@@ -223,7 +223,7 @@ TEST_CASE("volume: analytic solids at the default settings", "[volume]") {
         // A union with a half-space renders, but has no finite volume.
         CHECK_THROWS_WITH(measure("union { sphere { center 0 0 0  radius 1 }\n"
                                   "  plane { point 0 0 0  normal 0 1 0 }  material \"m\" }"),
-                          Catch::Contains("is unbounded"));
+                          Catch::Contains("has no bound strahl can find"));
     }
 }
 

@@ -219,10 +219,19 @@ TEST_CASE("volume solids: intersections that are empty or bounded by their parts
     SECTION("unbounded alone, or along no axis: refused at its statement") {
         CHECK_THROWS_WITH(measure("\ncylinder { base 0 0 0  top 0 1 0  radius 1  infinite }\n"),
                           Catch::StartsWith("the cylinder at test.scene:2:1 is unbounded"));
-        CHECK_THROWS_WITH(
-            measure("intersection { cylinder { base 0 0 0  top 1 1 0  radius 1  infinite }\n"
-                    "  cylinder { base 0 0 0  top 1 -1 0  radius 1  infinite } }\n"),
-            Catch::Contains("is unbounded"));
+        // Bounded, but not by their parts' boxes (a Steinmetz solid turned off the axes, a
+        // tetrahedron of four planes): refused without calling them infinite.
+        for (const char* scene :
+             {"intersection { cylinder { base 0 0 0  top 1 1 0  radius 1  infinite }\n"
+              "  cylinder { base 0 0 0  top 1 -1 0  radius 1  infinite } }\n",
+              "intersection { plane { point 0 0 0  normal -1 -1 -1 }  plane { point 1 0 0  normal "
+              "1 0 0 }\n  plane { point 0 1 0  normal 0 1 0 }  plane { point 0 0 1  normal 0 0 1 "
+              "} }\n"}) {
+            CAPTURE(scene);
+            CHECK_THROWS_WITH(measure(scene), Catch::Contains("has no bound strahl can find") &&
+                                                  !Catch::Contains("infinite,") &&
+                                                  !Catch::Contains("is unbounded"));
+        }
     }
 }
 

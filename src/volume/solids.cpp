@@ -196,10 +196,20 @@ std::vector<Origin> sort_primitives(const Scene& scene, SolidSelection& sel) {
             continue;
         }
         if (!box.finite()) {
+            // A CSG solid's box comes from its parts' boxes, which need not show it bounded:
+            // four oblique planes close a tetrahedron, but none has a finite box; an infinite
+            // cylinder less the half-spaces beyond two planes across it is a capped cylinder.
             sel.unbounded.emplace_back(
-                p.loc, fmt::format("{} is unbounded, so its volume is infinite (give it two "
-                                   "ends, or leave it out)",
-                                   describe_kind(p)));
+                p.loc,
+                std::holds_alternative<Csg>(base)
+                    ? fmt::format("{} has no bound strahl can find: its parts' boxes overlap "
+                                  "without end (planes and infinite cylinders off the axes have "
+                                  "no finite box), so it may be infinite; intersect it with a box "
+                                  "that holds it, or leave it out",
+                                  describe_kind(p))
+                    : fmt::format("{} is unbounded, so its volume is infinite (give it two "
+                                  "ends, or leave it out)",
+                                  describe_kind(p)));
             continue;
         }
         if (std::holds_alternative<TriangleMesh>(base)) {
