@@ -477,6 +477,10 @@ TEST_CASE("volume solids: what the error bar cannot see is warned about", "[volu
         req.direction = Vec3{0, 0, 1};
         VolumeReport r = measure("box { min 100000000000 0 0  max 100000000001 1 1 }\n", req);
         CHECK(warned(r, "lies 1e+11 from the origin"));
+        // Farther still, rounding puts it on the fitted window's border: refused, saying so.
+        CHECK_THROWS_WITH(measure("sphere { center 1e12 0 0  radius 1e-3 }\n"),
+                          Catch::Contains("only rounding puts it on the border") &&
+                              Catch::Contains("lies 1e+12 from the origin"));
         CHECK(measure("box { min 0 0 0  max 1 1 1 }\n", req).warnings.empty());
     }
     SECTION("one lattice, or two") {

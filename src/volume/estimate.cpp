@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "core/cancel.h"
 #include "core/diag.h"
@@ -305,10 +307,22 @@ void check_view(const MeasuredSolids& solids, const VolumeView& view, const Latt
         all_crossings(solids.scene, &solids.bvh, ray, crossings);
         if (crossings.empty()) continue;
         const int prim = crossings[0].prim;
-        const char* hint = view.scene_camera
-                               ? "widen the camera's view or move it back, or let strahl fit a "
-                                 "view by leaving out --camera scene"
-                               : "widen the view with --margin";
+        // A fitted window holds the solids' bounds with a margin, so only rounding puts a
+        // solid on its border: coordinates far from the origin lie far apart for its size.
+        const double far = max_abs_component(view.origin);
+        const double spacing = far * std::numeric_limits<double>::epsilon();
+        const double size = std::max(view.half_width, view.half_height);
+        const std::string hint =
+            view.scene_camera
+                ? std::string(
+                      "widen the camera's view or move it back, or let strahl fit a "
+                      "view by leaving out --camera scene")
+                : fmt::format(
+                      "the window was fitted round it, so only rounding puts it on the "
+                      "border: the view lies {:.3g} from the origin, where coordinates "
+                      "lie {:.2g} apart, {:.2g} of the window's half size; move the "
+                      "solids nearer the origin, or widen the view with --margin",
+                      far, spacing, spacing / size);
         throw solid_error(
             solids, prim,
             fmt::format("{} is not wholly inside the view: a ray on the border of the {} meets "
