@@ -424,9 +424,9 @@ std::function<int()> add_volume_command(CLI::App& app) {
                     "default) or parity (even-odd)")
         ->check(CLI::IsMember({"winding", "parity"}));
     cmd->add_option("--lattice", a->lattice,
-                    "Parallel rays: rotated (by an irrational angle and shift, default) or "
-                    "aligned (rows along the window, rays at cell centres: stalls on edges "
-                    "parallel to the rows; for comparison)")
+                    "The lattice of rays, in the window or on the image plane: rotated (by an "
+                    "irrational angle and shift, default) or aligned (rows along the window, "
+                    "rays at cell centres: stalls on edges parallel to the rows; for comparison)")
         ->check(CLI::IsMember({"rotated", "aligned"}));
     cmd->add_option("--rays", q.rays, "Rays along the longer side of the window (default 1024)")
         ->transform(in_range(2, limits::kMaxVolumeRays));
