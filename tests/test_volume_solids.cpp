@@ -219,10 +219,19 @@ TEST_CASE("volume solids: intersections that are empty or bounded by their parts
     SECTION("unbounded alone, or along no axis: refused at its statement") {
         CHECK_THROWS_WITH(measure("\ncylinder { base 0 0 0  top 0 1 0  radius 1  infinite }\n"),
                           Catch::StartsWith("the cylinder at test.scene:2:1 is unbounded"));
-        CHECK_THROWS_WITH(
-            measure("intersection { cylinder { base 0 0 0  top 1 1 0  radius 1  infinite }\n"
-                    "  cylinder { base 0 0 0  top 1 -1 0  radius 1  infinite } }\n"),
-            Catch::Contains("is unbounded"));
+        // Bounded, but not by their parts' boxes (a Steinmetz solid turned off the axes, a
+        // tetrahedron of four planes): refused without calling them infinite.
+        for (const char* scene :
+             {"intersection { cylinder { base 0 0 0  top 1 1 0  radius 1  infinite }\n"
+              "  cylinder { base 0 0 0  top 1 -1 0  radius 1  infinite } }\n",
+              "intersection { plane { point 0 0 0  normal -1 -1 -1 }  plane { point 1 0 0  normal "
+              "1 0 0 }\n  plane { point 0 1 0  normal 0 1 0 }  plane { point 0 0 1  normal 0 0 1 "
+              "} }\n"}) {
+            CAPTURE(scene);
+            CHECK_THROWS_WITH(measure(scene), Catch::Contains("has no bound strahl can find") &&
+                                                  !Catch::Contains("infinite,") &&
+                                                  !Catch::Contains("is unbounded"));
+        }
     }
 }
 
@@ -468,6 +477,10 @@ TEST_CASE("volume solids: what the error bar cannot see is warned about", "[volu
         req.direction = Vec3{0, 0, 1};
         VolumeReport r = measure("box { min 100000000000 0 0  max 100000000001 1 1 }\n", req);
         CHECK(warned(r, "lies 1e+11 from the origin"));
+        // Farther still, rounding puts it on the fitted window's border: refused, saying so.
+        CHECK_THROWS_WITH(measure("sphere { center 1e12 0 0  radius 1e-3 }\n"),
+                          Catch::Contains("only rounding puts it on the border") &&
+                              Catch::Contains("lies 1e+12 from the origin"));
         CHECK(measure("box { min 0 0 0  max 1 1 1 }\n", req).warnings.empty());
     }
     SECTION("one lattice, or two") {

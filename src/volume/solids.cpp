@@ -196,10 +196,20 @@ std::vector<Origin> sort_primitives(const Scene& scene, SolidSelection& sel) {
             continue;
         }
         if (!box.finite()) {
+            // A CSG solid's box comes from its parts' boxes, which need not show it bounded:
+            // four oblique planes close a tetrahedron, but none has a finite box; an infinite
+            // cylinder less the half-spaces beyond two planes across it is a capped cylinder.
             sel.unbounded.emplace_back(
-                p.loc, fmt::format("{} is unbounded, so its volume is infinite (give it two "
-                                   "ends, or leave it out)",
-                                   describe_kind(p)));
+                p.loc,
+                std::holds_alternative<Csg>(base)
+                    ? fmt::format("{} has no bound strahl can find: its parts' boxes overlap "
+                                  "without end (planes and infinite cylinders off the axes have "
+                                  "no finite box), so it may be infinite; intersect it with a box "
+                                  "that holds it, or leave it out",
+                                  describe_kind(p))
+                    : fmt::format("{} is unbounded, so its volume is infinite (give it two "
+                                  "ends, or leave it out)",
+                                  describe_kind(p)));
             continue;
         }
         if (std::holds_alternative<TriangleMesh>(base)) {
@@ -289,7 +299,8 @@ void take_shells(const Scene& scene, std::size_t o, Origin& origin, SolidSelecti
                                    : fmt::format("{} of the {} shells of {}", open_shells, shells,
                                                  mesh_name(scene, *origin.mesh)),
              fmt::format("{} not close: {} edges belong to one triangle only (holes)",
-                         open_shells == 1 ? "it does" : "they do", open_edges),
+                         open_shells == 1 || open_shells == shells ? "it does" : "they do",
+                         open_edges),
              origin.mesh->loc, open_triangles, open_edges});
 }
 
