@@ -6,6 +6,8 @@
 #include <array>
 #include <chrono>
 
+#include "core/parallel.h"
+
 namespace strahl {
 
 namespace {
@@ -22,116 +24,219 @@ struct Item {
     std::int32_t index;
 };
 
-struct Builder {
-    std::vector<Item>& items;
-    BvhTree& bvh;
-    double traversal_cost;  ///< of a node visit, in primitive tests
+/// What becomes of the node over items[begin, end): its box, and either a leaf or a split at
+/// `mid` (the items reordered so that the children hold [begin, mid) and [mid, end)).
+struct Decision {
+    Bounds box;
+    bool leaf = false;
+    size_t mid = 0;
+};
 
-    int make_leaf(int node, size_t begin, size_t end) {
-        BvhNode& n = bvh.nodes[static_cast<size_t>(node)];
-        n.offset = static_cast<std::int32_t>(bvh.order.size());
-        n.count = static_cast<std::uint16_t>(end - begin);
-        for (size_t i = begin; i < end; ++i) bvh.order.push_back(items[i].index);
-        return 1;
+Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
+                double traversal_cost) {
+    Decision d;
+    Bounds centroids;
+    for (size_t i = begin; i < end; ++i) {
+        d.box.expand(items[i].box);
+        centroids.expand(items[i].centroid);
     }
+    const Bounds& box = d.box;
+    size_t n = end - begin;
+    if (n == 1) {
+        d.leaf = true;
+        return d;
+    }
+
+    size_t mid = begin;
+    int axis = 0;
+    Vec3 extent = centroids.extent();
+    if (extent.y > extent[axis]) axis = 1;
+    if (extent.z > extent[axis]) axis = 2;
+
+    if (depth < kMaxSahDepth && extent[axis] > 0.0) {
+        // Binned SAH over all three axes.
+        double best_cost = kInfinity;
+        int best_axis = -1, best_split = 0;
+        for (int a = 0; a < 3; ++a) {
+            if (!(extent[a] > 0.0)) continue;
+            std::array<Bounds, kBins> bin_box;
+            std::array<size_t, kBins> bin_count{};
+            double scale = kBins / extent[a];
+            auto bin_of = [&](const Item& it) {
+                int b = static_cast<int>((it.centroid[a] - centroids.lo[a]) * scale);
+                return std::clamp(b, 0, kBins - 1);
+            };
+            for (size_t i = begin; i < end; ++i) {
+                int b = bin_of(items[i]);
+                bin_box[static_cast<size_t>(b)].expand(items[i].box);
+                ++bin_count[static_cast<size_t>(b)];
+            }
+            // Sweep from the right, then from the left.
+            std::array<double, kBins> right_area{};
+            std::array<size_t, kBins> right_count{};
+            Bounds acc;
+            size_t cnt = 0;
+            for (int b = kBins - 1; b > 0; --b) {
+                acc.expand(bin_box[static_cast<size_t>(b)]);
+                cnt += bin_count[static_cast<size_t>(b)];
+                right_area[static_cast<size_t>(b)] = surface_area(acc);
+                right_count[static_cast<size_t>(b)] = cnt;
+            }
+            acc = Bounds{};
+            cnt = 0;
+            for (int b = 0; b < kBins - 1; ++b) {
+                acc.expand(bin_box[static_cast<size_t>(b)]);
+                cnt += bin_count[static_cast<size_t>(b)];
+                size_t rc = right_count[static_cast<size_t>(b + 1)];
+                if (cnt == 0 || rc == 0) continue;
+                double cost = surface_area(acc) * static_cast<double>(cnt) +
+                              right_area[static_cast<size_t>(b + 1)] * static_cast<double>(rc);
+                if (cost < best_cost) {
+                    best_cost = cost;
+                    best_axis = a;
+                    best_split = b;
+                }
+            }
+        }
+        double area = surface_area(box);
+        double leaf_cost = static_cast<double>(n);
+        double split_cost = traversal_cost + (area > 0.0 ? best_cost / area : kInfinity);
+        if (best_axis >= 0 && n <= static_cast<size_t>(kMaxLeafSize) && leaf_cost <= split_cost) {
+            d.leaf = true;
+            return d;
+        }
+        if (best_axis >= 0) {
+            axis = best_axis;
+            double scale = kBins / extent[axis];
+            auto it = std::partition(
+                items.begin() + static_cast<std::ptrdiff_t>(begin),
+                items.begin() + static_cast<std::ptrdiff_t>(end), [&](const Item& item) {
+                    int b = static_cast<int>((item.centroid[axis] - centroids.lo[axis]) * scale);
+                    return std::clamp(b, 0, kBins - 1) <= best_split;
+                });
+            mid = static_cast<size_t>(it - items.begin());
+        }
+    } else if (n <= static_cast<size_t>(kMaxLeafSize)) {
+        d.leaf = true;
+        return d;
+    }
+    if (mid == begin || mid == end) {
+        // No useful SAH split (coincident centroids, or too deep): halve at the median.
+        mid = begin + n / 2;
+        std::nth_element(
+            items.begin() + static_cast<std::ptrdiff_t>(begin),
+            items.begin() + static_cast<std::ptrdiff_t>(mid),
+            items.begin() + static_cast<std::ptrdiff_t>(end),
+            [&](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
+    }
+    d.mid = mid;
+    return d;
+}
+
+/// A subtree built on its own: its nodes depth first with offsets into its own arrays.
+struct Subtree {
+    std::vector<BvhNode> nodes;
+    std::vector<std::int32_t> order;
+    int depth = 0;
+};
+
+struct SerialBuilder {
+    std::vector<Item>& items;
+    Subtree& out;
+    double traversal_cost;
 
     /// Builds the subtree of items[begin, end) into a new node; returns the subtree's depth.
     int build(size_t begin, size_t end, int depth) {
-        int node = static_cast<int>(bvh.nodes.size());
-        bvh.nodes.emplace_back();
-        Bounds box, centroids;
-        for (size_t i = begin; i < end; ++i) {
-            box.expand(items[i].box);
-            centroids.expand(items[i].centroid);
+        const auto node = out.nodes.size();
+        out.nodes.emplace_back();
+        const Decision d = decide(items, begin, end, depth, traversal_cost);
+        out.nodes[node].box = d.box;
+        if (d.leaf) {
+            out.nodes[node].offset = static_cast<std::int32_t>(out.order.size());
+            out.nodes[node].count = static_cast<std::uint16_t>(end - begin);
+            for (size_t i = begin; i < end; ++i) out.order.push_back(items[i].index);
+            return 1;
         }
-        bvh.nodes[static_cast<size_t>(node)].box = box;
-        size_t n = end - begin;
-        if (n == 1) return make_leaf(node, begin, end);
-
-        size_t mid = begin;
-        int axis = 0;
-        Vec3 extent = centroids.extent();
-        if (extent.y > extent[axis]) axis = 1;
-        if (extent.z > extent[axis]) axis = 2;
-
-        if (depth < kMaxSahDepth && extent[axis] > 0.0) {
-            // Binned SAH over all three axes.
-            double best_cost = kInfinity;
-            int best_axis = -1, best_split = 0;
-            for (int a = 0; a < 3; ++a) {
-                if (!(extent[a] > 0.0)) continue;
-                std::array<Bounds, kBins> bin_box;
-                std::array<size_t, kBins> bin_count{};
-                double scale = kBins / extent[a];
-                auto bin_of = [&](const Item& it) {
-                    int b = static_cast<int>((it.centroid[a] - centroids.lo[a]) * scale);
-                    return std::clamp(b, 0, kBins - 1);
-                };
-                for (size_t i = begin; i < end; ++i) {
-                    int b = bin_of(items[i]);
-                    bin_box[static_cast<size_t>(b)].expand(items[i].box);
-                    ++bin_count[static_cast<size_t>(b)];
-                }
-                // Sweep from the right, then from the left.
-                std::array<double, kBins> right_area{};
-                std::array<size_t, kBins> right_count{};
-                Bounds acc;
-                size_t cnt = 0;
-                for (int b = kBins - 1; b > 0; --b) {
-                    acc.expand(bin_box[static_cast<size_t>(b)]);
-                    cnt += bin_count[static_cast<size_t>(b)];
-                    right_area[static_cast<size_t>(b)] = surface_area(acc);
-                    right_count[static_cast<size_t>(b)] = cnt;
-                }
-                acc = Bounds{};
-                cnt = 0;
-                for (int b = 0; b < kBins - 1; ++b) {
-                    acc.expand(bin_box[static_cast<size_t>(b)]);
-                    cnt += bin_count[static_cast<size_t>(b)];
-                    size_t rc = right_count[static_cast<size_t>(b + 1)];
-                    if (cnt == 0 || rc == 0) continue;
-                    double cost = surface_area(acc) * static_cast<double>(cnt) +
-                                  right_area[static_cast<size_t>(b + 1)] * static_cast<double>(rc);
-                    if (cost < best_cost) {
-                        best_cost = cost;
-                        best_axis = a;
-                        best_split = b;
-                    }
-                }
-            }
-            double area = surface_area(box);
-            double leaf_cost = static_cast<double>(n);
-            double split_cost = traversal_cost + (area > 0.0 ? best_cost / area : kInfinity);
-            if (best_axis >= 0 && n <= static_cast<size_t>(kMaxLeafSize) && leaf_cost <= split_cost)
-                return make_leaf(node, begin, end);
-            if (best_axis >= 0) {
-                axis = best_axis;
-                double scale = kBins / extent[axis];
-                auto it = std::partition(
-                    items.begin() + static_cast<std::ptrdiff_t>(begin),
-                    items.begin() + static_cast<std::ptrdiff_t>(end), [&](const Item& item) {
-                        int b =
-                            static_cast<int>((item.centroid[axis] - centroids.lo[axis]) * scale);
-                        return std::clamp(b, 0, kBins - 1) <= best_split;
-                    });
-                mid = static_cast<size_t>(it - items.begin());
-            }
-        } else if (n <= static_cast<size_t>(kMaxLeafSize)) {
-            return make_leaf(node, begin, end);
-        }
-        if (mid == begin || mid == end) {
-            // No useful SAH split (coincident centroids, or too deep): halve at the median.
-            mid = begin + n / 2;
-            std::nth_element(
-                items.begin() + static_cast<std::ptrdiff_t>(begin),
-                items.begin() + static_cast<std::ptrdiff_t>(mid),
-                items.begin() + static_cast<std::ptrdiff_t>(end),
-                [&](const Item& x, const Item& y) { return x.centroid[axis] < y.centroid[axis]; });
-        }
-        int left_depth = build(begin, mid, depth + 1);
-        bvh.nodes[static_cast<size_t>(node)].offset = static_cast<std::int32_t>(bvh.nodes.size());
-        int right_depth = build(mid, end, depth + 1);
+        int left_depth = build(begin, d.mid, depth + 1);
+        out.nodes[node].offset = static_cast<std::int32_t>(out.nodes.size());
+        int right_depth = build(d.mid, end, depth + 1);
         return 1 + std::max(left_depth, right_depth);
+    }
+};
+
+/// Fewest items in a subtree built as a task of its own: below this a task costs more to hand
+/// over than it saves.
+constexpr size_t kMinTaskItems = 4096;
+
+/// The top of the tree, decided node by node on the calling thread, down to ranges small
+/// enough to be tasks; then the tasks' subtrees are built in parallel and everything flattened
+/// in the serial build's depth-first order. Each node's split depends only on its own items,
+/// so the tree is the serial one, node for node, whatever the tasks.
+struct ParallelBuilder {
+    /// One entry of the top in depth-first order: an interior node (followed by its two
+    /// children's entries), or a task's range.
+    struct Entry {
+        bool task = false;
+        Bounds box;
+        size_t begin = 0, end = 0;
+        int depth = 0;
+    };
+    std::vector<Item>& items;
+    double traversal_cost;
+    size_t grain;
+    std::vector<Entry> top;
+
+    void plan(size_t begin, size_t end, int depth) {
+        if (end - begin <= grain) {
+            top.push_back({true, {}, begin, end, depth});
+            return;
+        }
+        // More than kMaxLeafSize items and one: never a leaf.
+        const Decision d = decide(items, begin, end, depth, traversal_cost);
+        top.push_back({false, d.box, begin, end, depth});
+        plan(begin, d.mid, depth + 1);
+        plan(d.mid, end, depth + 1);
+    }
+
+    /// Appends the entry at top[at] and its descendants to `bvh`; returns its depth.
+    int flatten(size_t& at, std::vector<Subtree>& tasks, size_t& next_task, BvhTree& bvh) {
+        const Entry& e = top[at++];
+        if (e.task) {
+            Subtree& t = tasks[next_task++];
+            const auto node_base = static_cast<std::int32_t>(bvh.nodes.size());
+            const auto order_base = static_cast<std::int32_t>(bvh.order.size());
+            for (BvhNode n : t.nodes) {
+                n.offset += n.count > 0 ? order_base : node_base;
+                bvh.nodes.push_back(n);
+            }
+            bvh.order.insert(bvh.order.end(), t.order.begin(), t.order.end());
+            const int depth = t.depth;
+            t = Subtree{};  // its memory back before the next task's is copied
+            return depth;
+        }
+        const auto node = bvh.nodes.size();
+        bvh.nodes.push_back({e.box, 0, 0});
+        int left_depth = flatten(at, tasks, next_task, bvh);
+        bvh.nodes[node].offset = static_cast<std::int32_t>(bvh.nodes.size());
+        int right_depth = flatten(at, tasks, next_task, bvh);
+        return 1 + std::max(left_depth, right_depth);
+    }
+
+    int build(BvhTree& bvh, int threads) {
+        plan(0, items.size(), 0);
+        std::vector<size_t> task_entries;
+        for (size_t i = 0; i < top.size(); ++i)
+            if (top[i].task) task_entries.push_back(i);
+        std::vector<Subtree> tasks(task_entries.size());
+        parallel_for(task_entries.size(), threads, [&](size_t k, int) {
+            const Entry& e = top[task_entries[k]];
+            tasks[k].nodes.reserve(2 * (e.end - e.begin));
+            tasks[k].order.reserve(e.end - e.begin);
+            SerialBuilder b{items, tasks[k], traversal_cost};
+            tasks[k].depth = b.build(e.begin, e.end, e.depth);
+        });
+        size_t at = 0, next_task = 0;
+        return flatten(at, tasks, next_task, bvh);
     }
 };
 
@@ -207,7 +312,7 @@ void collapse_to_octs(BvhTree& bvh) {
     collapse(bvh, 0);
 }
 
-BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost) {
+BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost, int threads) {
     auto start = std::chrono::steady_clock::now();
     BvhTree bvh;
     std::vector<Item> items;
@@ -222,8 +327,15 @@ BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost) {
     if (!items.empty()) {
         bvh.nodes.reserve(2 * items.size());
         bvh.order.reserve(items.size());
-        Builder builder{items, bvh, traversal_cost};
-        bvh.depth = builder.build(0, items.size(), 0);
+        const int workers = worker_count(threads);
+        // One task (the serial build) for one worker; else some tasks per worker, as their
+        // sizes differ.
+        const size_t grain =
+            workers == 1
+                ? items.size()
+                : std::max(kMinTaskItems, items.size() / (8 * static_cast<size_t>(workers)));
+        ParallelBuilder builder{items, traversal_cost, grain, {}};
+        bvh.depth = builder.build(bvh, workers);
         if (bvh.nodes[0].count == 0) {
             bvh.pairs.reserve(bvh.nodes.size() / 2);
             pack(bvh, 0);

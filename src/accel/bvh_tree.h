@@ -85,8 +85,10 @@ inline constexpr double kMeshTraversalCost = 1.0;
 inline constexpr double kSceneTraversalCost = 0.25;
 
 /// Builds the tree over `boxes` (binned SAH, at most kMaxLeafSize boxes per leaf):
-/// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded.
-BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost = kMeshTraversalCost);
+/// BvhTree::order indexes `boxes`. Empty or infinite boxes go to BvhTree::unbounded. Subtrees
+/// are built on `threads` workers (0: all cores); the tree is the same for any number.
+BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost = kMeshTraversalCost,
+                  int threads = 1);
 
 /// Fills BvhTree::octs from the binary tree (which must still have its nodes): each oct
 /// takes a node's children and opens the interior ones of largest area until it has eight.

@@ -5,12 +5,34 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace strahl {
 
+/// A file's name as positions hold it: each distinct name is stored once for the whole process
+/// and never freed, so a position (every token and primitive has one) is copied without copying
+/// the name, and two names compare by address.
+class FileName {
+public:
+    FileName() : name_(&kNoName) {}
+    FileName(std::string_view name);  // NOLINT(google-explicit-constructor): names convert freely
+    FileName(const std::string& name) : FileName(std::string_view(name)) {}
+    FileName(const char* name) : FileName(std::string_view(name)) {}
+
+    const std::string& str() const { return *name_; }
+    operator const std::string&() const { return *name_; }  // NOLINT(google-explicit-constructor)
+    bool empty() const { return name_->empty(); }
+
+    friend bool operator==(const FileName& a, const FileName& b) { return a.name_ == b.name_; }
+
+private:
+    static const std::string kNoName;
+    const std::string* name_;
+};
+
 /// A position in a source file, 1-based line and column (column counts bytes).
 struct SourceLoc {
-    std::string file;
+    FileName file;
     int line = 0;
     int col = 0;
 

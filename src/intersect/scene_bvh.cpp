@@ -32,29 +32,49 @@ void fill_sphere_lanes(Bvh& bvh) {
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Primitive>& primitives) {
+Bvh build_bvh(const std::vector<Primitive>& primitives, int threads) {
     auto start = std::chrono::steady_clock::now();
+    // Boxes are slots of the tree; a primitive in pieces has several, and then each box's
+    // primitive and piece are noted (from the first primitive in pieces on).
     std::vector<Bounds> boxes;
-    std::vector<std::int32_t> prim_of;  // the primitive of each box
-    std::vector<BvhPiece> piece_of;
     boxes.reserve(primitives.size());
+    std::vector<std::int32_t> prim_of;
+    std::vector<BvhPiece> piece_of;
     bool any_pieces = false;
     for (size_t i = 0; i < primitives.size(); ++i) {
-        const std::vector<Bounds> pieces = piece_boxes(primitives[i].shape);
+        const Shape& shape = primitives[i].shape;
+        if (!std::holds_alternative<Cylinder>(shape)) {
+            boxes.push_back(bounds(shape));
+            if (any_pieces) {
+                prim_of.push_back(static_cast<std::int32_t>(i));
+                piece_of.push_back({0, 1});
+            }
+            continue;
+        }
+        const std::vector<Bounds> pieces = piece_boxes(shape);
+        if (pieces.size() > 1 && !any_pieces) {
+            any_pieces = true;
+            for (size_t k = 0; k < i; ++k) prim_of.push_back(static_cast<std::int32_t>(k));
+            piece_of.assign(i, BvhPiece{0, 1});
+        }
         for (size_t k = 0; k < pieces.size(); ++k) {
             boxes.push_back(pieces[k]);
-            prim_of.push_back(static_cast<std::int32_t>(i));
-            piece_of.push_back(
-                {static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(pieces.size())});
+            if (any_pieces) {
+                prim_of.push_back(static_cast<std::int32_t>(i));
+                piece_of.push_back(
+                    {static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(pieces.size())});
+            }
         }
-        any_pieces = any_pieces || pieces.size() > 1;
     }
     Bvh bvh;
-    static_cast<BvhTree&>(bvh) = build_bvh(std::span<const Bounds>(boxes), kSceneTraversalCost);
-    if (any_pieces)
+    static_cast<BvhTree&>(bvh) =
+        build_bvh(std::span<const Bounds>(boxes), kSceneTraversalCost, threads);
+    boxes = {};
+    if (any_pieces) {
         for (std::int32_t box : bvh.order) bvh.pieces.push_back(piece_of[static_cast<size_t>(box)]);
-    for (std::int32_t& box : bvh.order) box = prim_of[static_cast<size_t>(box)];
-    for (std::int32_t& box : bvh.unbounded) box = prim_of[static_cast<size_t>(box)];
+        for (std::int32_t& box : bvh.order) box = prim_of[static_cast<size_t>(box)];
+        for (std::int32_t& box : bvh.unbounded) box = prim_of[static_cast<size_t>(box)];
+    }
     collapse_to_octs(bvh);
     bvh.shapes.reserve(bvh.order.size());
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);

@@ -28,7 +28,8 @@ struct Bvh : BvhTree {
 };
 
 /// Builds the hierarchy over the scene's primitives; BvhTree::order indexes Scene::primitives.
-/// Its build_seconds include the meshes' own trees, built when they were loaded.
-Bvh build_bvh(const std::vector<Primitive>& primitives);
+/// Its build_seconds include the meshes' own trees, built when they were loaded. The tree is
+/// built on `threads` workers (0: all cores), the same for any number.
+Bvh build_bvh(const std::vector<Primitive>& primitives, int threads = 1);
 
 }  // namespace strahl

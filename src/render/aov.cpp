@@ -50,7 +50,7 @@ RenderResult render_aov(const Scene& scene, const RenderOptions& options, Aov ao
     const ImageSettings& settings = scene.image;
     Region region;
     RenderResult result = blank_result(scene, options, region);
-    const Bvh bvh = build_bvh(scene.primitives);
+    const Bvh bvh = build_bvh(scene.primitives, options.threads);
     result.build_seconds = bvh.build_seconds;
     const CameraRig rig = make_camera_rig(scene.camera, settings.width, settings.height);
     result.threads = worker_count(options.threads);

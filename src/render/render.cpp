@@ -51,7 +51,7 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     Region region;
     RenderResult result = blank_result(scene, options, region);
 
-    const Bvh bvh = build_bvh(scene.primitives);
+    const Bvh bvh = build_bvh(scene.primitives, options.threads);
     result.build_seconds = bvh.build_seconds;
     const CameraRig rig = make_camera_rig(scene.camera, settings.width, settings.height);
     const std::vector<Vec2> samples = pixel_samples(settings.samples);

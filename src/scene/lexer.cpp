@@ -55,7 +55,7 @@ public:
 
 private:
     std::string_view text_;
-    std::string file_;
+    FileName file_;
     size_t pos_ = 0;
     int line_ = 1;
     size_t line_start_ = 0;  ///< offset of the first byte of the current line

@@ -29,12 +29,33 @@ constexpr double kAmbient = 0.1;
 
 constexpr std::array<std::string_view, 8> kKeywords{"v", "b", "l", "f", "c", "s", "p", "pp"};
 
+/// About how many primitives the text holds: the lines that start with a shape's keyword, as
+/// SPD writes them. The primitives are reserved for that many, so that a large database is not
+/// copied each time their array grows; an entity elsewhere on a line only makes it grow.
+size_t likely_primitives(std::string_view text) {
+    size_t count = 0;
+    size_t line = 0;
+    while (line < text.size()) {
+        size_t i = line;
+        while (i < text.size() && (text[i] == ' ' || text[i] == '\t')) ++i;
+        if (i + 1 < text.size() && (text[i] == 's' || text[i] == 'p' || text[i] == 'c') &&
+            (text[i + 1] == ' ' || text[i + 1] == '\t' || text[i + 1] == 'p'))
+            ++count;
+        const size_t end = text.find('\n', i);
+        if (end == std::string_view::npos) break;
+        line = end + 1;
+    }
+    return count;
+}
+
 class NffReader {
 public:
-    NffReader(std::string_view text, const std::string& name) : tokens_(text, name), name_(name) {}
+    NffReader(std::string_view text, const std::string& name)
+        : tokens_(text, name), name_(name), text_(text) {}
 
     Scene read(std::vector<std::string>* warnings, bool camera_required) {
         scene_.source = name_;
+        scene_.primitives.reserve(likely_primitives(text_));
         scene_.materials.push_back(default_material());
         scene_.materials[0].ambient = kAmbient;  // for objects before the first f
         scene_.image.samples = 1;
@@ -290,6 +311,7 @@ private:
 
     TokenStream tokens_;
     std::string name_;
+    std::string_view text_;
     Scene scene_;
     int material_ = 0;
     bool have_view_ = false;
