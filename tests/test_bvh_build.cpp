@@ -1,6 +1,7 @@
 // The tree a parallel build makes: node for node, pair for pair and oct for oct the serial
 // build's, for any number of threads, on random, clustered and degenerate boxes and on SPD
 // scenes.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -88,6 +89,16 @@ TEST_CASE("bvh build: random boxes give the serial tree on any number of threads
     for (size_t n : {size_t{1}, size_t{2}, size_t{5}, size_t{4097}, size_t{30000}, size_t{70001}})
         for (double cost : {kMeshTraversalCost, kSceneTraversalCost})
             check_all_thread_counts(random_boxes(n, static_cast<unsigned>(n)), cost);
+}
+
+TEST_CASE("bvh build: boxes in file order (sorted along x) give the serial tree too",
+          "[bvh][build]") {
+    // As scene files list them: neighbours next to each other, so each slice of a large node
+    // that is gathered on a worker of its own covers a region of its own.
+    std::vector<Bounds> boxes = random_boxes(90000, 3);
+    std::sort(boxes.begin(), boxes.end(),
+              [](const Bounds& a, const Bounds& b) { return a.center().x < b.center().x; });
+    check_all_thread_counts(boxes, kSceneTraversalCost);
 }
 
 TEST_CASE("bvh build: degenerate boxes give the serial tree on any number of threads",

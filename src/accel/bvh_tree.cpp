@@ -32,13 +32,54 @@ struct Decision {
     size_t mid = 0;
 };
 
+/// Fewest items of a node whose boxes and bins are gathered on several workers: a few passes
+/// over this many items outweigh handing them out.
+constexpr size_t kMinParallelItems = 1 << 16;
+
+/// Runs `fn(part, first, last)` for `parts` consecutive slices of [begin, end) on `threads`
+/// workers.
+template <class Fn>
+void for_slices(size_t begin, size_t end, size_t parts, int threads, const Fn& fn) {
+    parallel_for(parts, threads, [&](size_t part, int) {
+        const size_t n = end - begin;
+        fn(part, begin + n * part / parts, begin + n * (part + 1) / parts);
+    });
+}
+
+/// The boxes and counts of the items in each of the kBins bins along each axis.
+struct Bins {
+    std::array<std::array<Bounds, kBins>, 3> box;
+    std::array<std::array<size_t, kBins>, 3> count{};
+};
+
+/// Decides the node over items[begin, end), gathering boxes and bins on `threads` workers when
+/// there are many items. Slices are folded in order with the serial fold's min and max (each
+/// keeps the first of equal values), so the boxes are the serial ones to the bit, signed
+/// zeros included, and the counts are exact.
 Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
-                double traversal_cost) {
+                double traversal_cost, int threads = 1) {
     Decision d;
     Bounds centroids;
-    for (size_t i = begin; i < end; ++i) {
-        d.box.expand(items[i].box);
-        centroids.expand(items[i].centroid);
+    const size_t parts = end - begin >= kMinParallelItems && threads != 1
+                             ? 4 * static_cast<size_t>(worker_count(threads))
+                             : 1;
+    if (parts == 1) {
+        for (size_t i = begin; i < end; ++i) {
+            d.box.expand(items[i].box);
+            centroids.expand(items[i].centroid);
+        }
+    } else {
+        std::vector<Bounds> boxes(parts), centres(parts);
+        for_slices(begin, end, parts, threads, [&](size_t part, size_t first, size_t last) {
+            for (size_t i = first; i < last; ++i) {
+                boxes[part].expand(items[i].box);
+                centres[part].expand(items[i].centroid);
+            }
+        });
+        for (size_t p = 0; p < parts; ++p) {
+            d.box.expand(boxes[p]);
+            centroids.expand(centres[p]);
+        }
     }
     const Bounds& box = d.box;
     size_t n = end - begin;
@@ -53,24 +94,44 @@ Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
     if (extent.y > extent[axis]) axis = 1;
     if (extent.z > extent[axis]) axis = 2;
 
+    Vec3 scales{0.0};
+    for (int a = 0; a < 3; ++a)
+        if (extent[a] > 0.0) scales[a] = kBins / extent[a];
+    // The bins along every axis with extent, in one pass over the items.
+    auto fill = [&](Bins& bins, size_t first, size_t last) {
+        for (size_t i = first; i < last; ++i)
+            for (int a = 0; a < 3; ++a) {
+                if (!(extent[a] > 0.0)) continue;
+                int b = static_cast<int>((items[i].centroid[a] - centroids.lo[a]) * scales[a]);
+                b = std::clamp(b, 0, kBins - 1);
+                bins.box[static_cast<size_t>(a)][static_cast<size_t>(b)].expand(items[i].box);
+                ++bins.count[static_cast<size_t>(a)][static_cast<size_t>(b)];
+            }
+    };
+
     if (depth < kMaxSahDepth && extent[axis] > 0.0) {
         // Binned SAH over all three axes.
         double best_cost = kInfinity;
         int best_axis = -1, best_split = 0;
+        Bins bins;
+        if (parts == 1) {
+            fill(bins, begin, end);
+        } else {
+            std::vector<Bins> slices(parts);
+            for_slices(begin, end, parts, threads, [&](size_t part, size_t first, size_t last) {
+                fill(slices[part], first, last);
+            });
+            for (const Bins& slice : slices)
+                for (size_t a = 0; a < 3; ++a)
+                    for (size_t b = 0; b < kBins; ++b) {
+                        bins.box[a][b].expand(slice.box[a][b]);
+                        bins.count[a][b] += slice.count[a][b];
+                    }
+        }
         for (int a = 0; a < 3; ++a) {
             if (!(extent[a] > 0.0)) continue;
-            std::array<Bounds, kBins> bin_box;
-            std::array<size_t, kBins> bin_count{};
-            double scale = kBins / extent[a];
-            auto bin_of = [&](const Item& it) {
-                int b = static_cast<int>((it.centroid[a] - centroids.lo[a]) * scale);
-                return std::clamp(b, 0, kBins - 1);
-            };
-            for (size_t i = begin; i < end; ++i) {
-                int b = bin_of(items[i]);
-                bin_box[static_cast<size_t>(b)].expand(items[i].box);
-                ++bin_count[static_cast<size_t>(b)];
-            }
+            const auto& bin_box = bins.box[static_cast<size_t>(a)];
+            const auto& bin_count = bins.count[static_cast<size_t>(a)];
             // Sweep from the right, then from the left.
             std::array<double, kBins> right_area{};
             std::array<size_t, kBins> right_count{};
@@ -107,7 +168,7 @@ Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
         }
         if (best_axis >= 0) {
             axis = best_axis;
-            double scale = kBins / extent[axis];
+            double scale = scales[axis];
             auto it = std::partition(
                 items.begin() + static_cast<std::ptrdiff_t>(begin),
                 items.begin() + static_cast<std::ptrdiff_t>(end), [&](const Item& item) {
@@ -184,6 +245,7 @@ struct ParallelBuilder {
     std::vector<Item>& items;
     double traversal_cost;
     size_t grain;
+    int threads;
     std::vector<Entry> top;
 
     void plan(size_t begin, size_t end, int depth) {
@@ -192,7 +254,7 @@ struct ParallelBuilder {
             return;
         }
         // More than kMaxLeafSize items and one: never a leaf.
-        const Decision d = decide(items, begin, end, depth, traversal_cost);
+        const Decision d = decide(items, begin, end, depth, traversal_cost, threads);
         top.push_back({false, d.box, begin, end, depth});
         plan(begin, d.mid, depth + 1);
         plan(d.mid, end, depth + 1);
@@ -222,7 +284,7 @@ struct ParallelBuilder {
         return 1 + std::max(left_depth, right_depth);
     }
 
-    int build(BvhTree& bvh, int threads) {
+    int build(BvhTree& bvh) {
         plan(0, items.size(), 0);
         std::vector<size_t> task_entries;
         for (size_t i = 0; i < top.size(); ++i)
@@ -334,8 +396,8 @@ BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost, int thre
             workers == 1
                 ? items.size()
                 : std::max(kMinTaskItems, items.size() / (8 * static_cast<size_t>(workers)));
-        ParallelBuilder builder{items, traversal_cost, grain, {}};
-        bvh.depth = builder.build(bvh, workers);
+        ParallelBuilder builder{items, traversal_cost, grain, workers, {}};
+        bvh.depth = builder.build(bvh);
         if (bvh.nodes[0].count == 0) {
             bvh.pairs.reserve(bvh.nodes.size() / 2);
             pack(bvh, 0);

@@ -26,22 +26,40 @@ Vec3 face_normal(const Mesh& m, const std::array<std::int32_t, 3>& t) {
 /// within the angle of the corner's own face: edges sharper than that stay sharp.
 std::vector<std::array<Vec3, 3>> smooth_normals(const Mesh& mesh, double degrees) {
     WeldMap weld = weld_map(mesh.positions);
-    std::vector<std::vector<size_t>> faces_of(mesh.positions.size());
-    std::vector<Vec3> normals(mesh.triangles.size());
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
+    // The faces around each welded vertex in increasing order, all in one array: vertex w's
+    // are faces[first[w]] .. faces[first[w + 1] - 1] (a vector per vertex cost an allocation
+    // each, millions for a large STL file).
+    const size_t triangles = mesh.triangles.size();
+    std::vector<std::uint32_t> first(weld.kept + 1, 0);
+    for (const auto& t : mesh.triangles)
+        for (std::int32_t v : t)
+            ++first[static_cast<size_t>(weld.index[static_cast<size_t>(v)]) + 1];
+    for (size_t w = 0; w < weld.kept; ++w) first[w + 1] += first[w];
+    std::vector<std::uint32_t> faces(first.back());
+    {
+        std::vector<std::uint32_t> next(first.begin(), first.end() - 1);
+        for (size_t f = 0; f < triangles; ++f)
+            for (std::int32_t v : mesh.triangles[f])
+                faces[next[static_cast<size_t>(weld.index[static_cast<size_t>(v)])]++] =
+                    static_cast<std::uint32_t>(f);
+    }
+    std::vector<Vec3> normals(triangles);
+    std::vector<double> lengths(triangles);
+    for (size_t f = 0; f < triangles; ++f) {
         normals[f] = face_normal(mesh, mesh.triangles[f]);
-        for (std::int32_t v : mesh.triangles[f])
-            faces_of[static_cast<size_t>(weld.index[static_cast<size_t>(v)])].push_back(f);
+        lengths[f] = glm::length(normals[f]);
     }
     const double cos_limit = std::cos(radians(degrees));
-    std::vector<std::array<Vec3, 3>> out(mesh.triangles.size());
-    for (size_t f = 0; f < mesh.triangles.size(); ++f) {
-        double len_f = glm::length(normals[f]);
+    std::vector<std::array<Vec3, 3>> out(triangles);
+    for (size_t f = 0; f < triangles; ++f) {
+        double len_f = lengths[f];
         for (int k = 0; k < 3; ++k) {
             auto v = static_cast<size_t>(mesh.triangles[f][static_cast<size_t>(k)]);
+            const auto w = static_cast<size_t>(weld.index[v]);
             Vec3 sum{0.0};
-            for (size_t g : faces_of[static_cast<size_t>(weld.index[v])]) {
-                double len_g = glm::length(normals[g]);
+            for (std::uint32_t i = first[w]; i < first[w + 1]; ++i) {
+                const size_t g = faces[i];
+                double len_g = lengths[g];
                 if (len_f > 0.0 && len_g > 0.0 &&
                     glm::dot(normals[f], normals[g]) >= cos_limit * len_f * len_g)
                     sum += normals[g];
