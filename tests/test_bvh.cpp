@@ -158,8 +158,30 @@ void check_packing(const Bvh& bvh, const Scene& scene) {
     CHECK(bvh.octs.size() <= bvh.pairs.size());
 }
 
+/// The tree built as the renderer builds it, without the nodes below the root, against one
+/// built with them: everything the walks read is the same.
+void check_dropped_nodes(const Bvh& kept, const Scene& scene) {
+    const Bvh bvh = build_bvh(scene.primitives);
+    REQUIRE(bvh.nodes.size() == std::min<size_t>(kept.nodes.size(), 1));
+    if (!bvh.nodes.empty()) {
+        CHECK(bvh.nodes[0].box.lo == kept.nodes[0].box.lo);
+        CHECK(bvh.nodes[0].box.hi == kept.nodes[0].box.hi);
+        CHECK(bvh.nodes[0].offset == kept.nodes[0].offset);
+        CHECK(bvh.nodes[0].count == kept.nodes[0].count);
+    }
+    CHECK(bvh.order == kept.order);
+    CHECK(bvh.unbounded == kept.unbounded);
+    CHECK(bvh.pairs.size() == kept.pairs.size());
+    CHECK(bvh.octs.size() == kept.octs.size());
+    CHECK(bvh.oct_spheres.size() == kept.oct_spheres.size());
+    CHECK(bvh.shapes.size() == kept.shapes.size());
+    CHECK(bvh.pieces.size() == kept.pieces.size());
+    CHECK(bvh.depth == kept.depth);
+}
+
 /// The structural invariants of a built tree, walked from the root. Returns the depth found.
 int check_structure(const Bvh& bvh, const Scene& scene) {
+    check_dropped_nodes(bvh, scene);
     const size_t n = scene.primitives.size();
     // Every bounded primitive once in the order for each of its pieces (once if it is whole),
     // every unbounded one in `unbounded`.
@@ -542,7 +564,7 @@ void check_spd_scene(const char* name) {
     Scene scene = load_scene(spd_scene(name).string());
     // Make every other material transparent so shadow rays walk on through them.
     for (size_t m = 1; m < scene.materials.size(); m += 2) scene.materials[m].transparency = 0.5;
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     CHECK(bvh.unbounded.empty());  // SPD's backdrop is a polygon, not a plane
     check_structure(bvh, scene);
     Comparison c = compare_many(scene, bvh, 0xba115, kRaysPerScene);
@@ -566,7 +588,7 @@ void check_random_scene(int count) {
     const strahl::testing::SimdLimit limit(level);
     INFO(strahl::testing::describe(level));
     Scene scene = random_scene(count, 1000 + static_cast<std::uint64_t>(count));
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     // The plane and the infinite cylinder are outside the tree, and only they.
     REQUIRE(bvh.unbounded.size() == 2);
     CHECK(bvh.unbounded[0] == count);
@@ -619,7 +641,7 @@ TEST_CASE("bvh: spheres tested in an oct's lanes give first_hit's answers to the
                  scale * uniform(rng, 0.05, 1.5)};
         scene.primitives.push_back(prim(s, i % 4 == 0 ? 1 : 0));
     }
-    const Bvh bvh = build_bvh(scene.primitives);
+    const Bvh bvh = build_bvh(scene.primitives, 1, true);
     check_structure(bvh, scene);
     REQUIRE_FALSE(bvh.oct_spheres.empty());
     int differ = 0, hits = 0, far_roots = 0, touches = 0;
@@ -689,7 +711,7 @@ TEST_CASE("bvh: a cylinder in pieces gives each crossing once, at the joints too
     scene.materials.push_back(with_transparency(0.5));
     const Cylinder c = make_cylinder(Vec3{-3.0, -2.0, 1.0}, Vec3{4.0, 3.5, -2.0}, 0.25, kind);
     scene.primitives.push_back(prim(c, 0));
-    const Bvh bvh = build_bvh(scene.primitives);
+    const Bvh bvh = build_bvh(scene.primitives, 1, true);
     check_structure(bvh, scene);
     const size_t pieces = piece_boxes(c).size();
     REQUIRE(pieces >= 2);
@@ -722,7 +744,7 @@ TEST_CASE("bvh: rays with negative-zero direction components", "[bvh]") {
     scene.materials = {Material{}};
     scene.primitives.push_back(prim(Sphere{Vec3{0.0, 5.0, 0.0}, 1.0}, 0));
     scene.primitives.push_back(prim(Sphere{Vec3{3.0, 0.0, 0.0}, 1.0}, 0));
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     const Vec3 down{0.0, -1.0, 0.0};
     Ray up{Vec3{0.2, 0.0, 0.1}, -down};  // (-0, 1, -0)
     REQUIRE(std::signbit(up.dir.x));
@@ -746,7 +768,7 @@ TEST_CASE("bvh: lines behind their origin meet flat boxes too", "[bvh]") {
     scene.primitives.push_back(
         prim(make_polygon({Vec3{-1, -1, 0}, Vec3{1, -1, 0}, Vec3{1, 1, 0}, Vec3{-1, 1, 0}}), 0));
     scene.primitives.push_back(prim(Sphere{Vec3{5.0, 5.0, 5.0}, 1.0}, 0));
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     Ray line{Vec3{0.1, 0.2, 3.0}, Vec3{0.0, 0.0, 1.0}};  // the square is at t = -3
     CrossingList ref, got;
     all_crossings(scene, nullptr, line, ref);
@@ -762,7 +784,7 @@ TEST_CASE("bvh: degenerate builds", "[bvh]") {
     SECTION("no primitives: no nodes, and every query finds nothing") {
         Scene scene;
         scene.materials = {Material{}};
-        Bvh bvh = build_bvh(scene.primitives);
+        Bvh bvh = build_bvh(scene.primitives, 1, true);
         CHECK(bvh.nodes.empty());
         CHECK(bvh.order.empty());
         CHECK(bvh.unbounded.empty());
@@ -779,7 +801,7 @@ TEST_CASE("bvh: degenerate builds", "[bvh]") {
         scene.materials = {Material{}, with_transparency(0.5)};
         scene.primitives.push_back(
             prim(make_cone(Vec3{0.0}, 1.0, Vec3{0.0, 0.0, 2.0}, 0.5, true), 1));
-        Bvh bvh = build_bvh(scene.primitives);
+        Bvh bvh = build_bvh(scene.primitives, 1, true);
         REQUIRE(bvh.nodes.size() == 1);
         CHECK(bvh.nodes[0].count == 1);
         CHECK(bvh.depth == 1);
@@ -796,7 +818,7 @@ TEST_CASE("bvh: degenerate builds", "[bvh]") {
         scene.materials = {Material{}, with_transparency(0.5)};
         for (int i = 0; i < 1000; ++i)
             scene.primitives.push_back(prim(Sphere{Vec3{1.0, 2.0, 3.0}, 0.5}, i % 2));
-        Bvh bvh = build_bvh(scene.primitives);
+        Bvh bvh = build_bvh(scene.primitives, 1, true);
         int depth = check_structure(bvh, scene);
         CHECK(depth <= 12);  // halving 1000 down to leaves of 4: about log2(250) + 1
         Comparison c = compare_many(scene, bvh, 6, 2000, true);
@@ -808,7 +830,7 @@ TEST_CASE("bvh: degenerate builds", "[bvh]") {
         scene.materials = {Material{}, with_transparency(0.5)};
         for (int i = 0; i < 1000; ++i)
             scene.primitives.push_back(prim(Sphere{Vec3{-1.0, 0.5, 2.0}, 0.01 * (i + 1)}, 1));
-        Bvh bvh = build_bvh(scene.primitives);
+        Bvh bvh = build_bvh(scene.primitives, 1, true);
         check_structure(bvh, scene);
         Comparison c = compare_many(scene, bvh, 7, 2000);
         check(c);
@@ -822,7 +844,7 @@ TEST_CASE("bvh: degenerate builds", "[bvh]") {
             prim(Plane{Vec3{0.0, 0.0, 4.0}, glm::normalize(Vec3{1.0, 0.0, 1.0})}, 1));
         scene.primitives.push_back(
             prim(make_cylinder(Vec3{0.0}, Vec3{0.0, 0.0, 1.0}, 2.0, CylinderKind::infinite), 1));
-        Bvh bvh = build_bvh(scene.primitives);
+        Bvh bvh = build_bvh(scene.primitives, 1, true);
         CHECK(bvh.nodes.empty());
         CHECK(bvh.order.empty());
         CHECK(bvh.unbounded == std::vector<std::int32_t>{0, 1, 2});
@@ -848,7 +870,7 @@ TEST_CASE("bvh: the depth stays bounded for a pathological distribution", "[bvh]
         double x = std::pow(1.02, i);
         scene.primitives.push_back(prim(Sphere{Vec3{x, 0.0, 0.0}, 0.001 * x}, 0));
     }
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     int depth = check_structure(bvh, scene);
     CHECK(depth <= kMaxDepth);
     // Rays along the row and across it.
@@ -873,7 +895,7 @@ TEST_CASE("bvh: packets of lines give each line's own crossings", "[bvh]") {
     const strahl::testing::SimdLimit limit(level);
     INFO(strahl::testing::describe(level));
     Scene scene = random_scene(300, 4242);
-    Bvh bvh = build_bvh(scene.primitives);
+    Bvh bvh = build_bvh(scene.primitives, 1, true);
     std::mt19937_64 rng(99);
     int differ = 0, crossed = 0;
     for (int bundle = 0; bundle < 3000; ++bundle) {
@@ -927,7 +949,7 @@ TEST_CASE("bvh: packets of rays give each ray's own nearest hit and shadow", "[b
         for (size_t m = 1; m < scene.materials.size(); m += 2)
             scene.materials[m].transparency = 0.5;
     }
-    const Bvh bvh = build_bvh(scene.primitives);
+    const Bvh bvh = build_bvh(scene.primitives, 1, true);
     // Aimed at the balls, not at SPD's backdrop, which is far larger.
     Bounds box = scene_bounds(scene);
     if (spd) {

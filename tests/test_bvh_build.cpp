@@ -2,6 +2,7 @@
 // build's, for any number of threads, on random, clustered and degenerate boxes and on SPD
 // scenes.
 #include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "accel/bvh_tree.h"
+#include "geometry/triangle_mesh.h"
 #include "intersect/scene_bvh.h"
 #include "scene/load.h"
 
@@ -153,5 +155,25 @@ TEST_CASE("bvh build: the scene's tree is the same on any number of threads", "[
             CHECK(parallel.pieces.size() == serial.pieces.size());
             CHECK(parallel.shapes.size() == serial.shapes.size());
         }
+    }
+}
+
+TEST_CASE("bvh build: a mesh's tree and leaf order are the same on any number of threads",
+          "[bvh][build]") {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-10.0, 10.0), d(-0.2, 0.2);
+    std::vector<std::array<Vec3, 3>> corners(80000);
+    for (auto& c : corners) {
+        const Vec3 p{u(rng), u(rng), u(rng)};
+        c = {p, p + Vec3{d(rng), d(rng), d(rng)}, p + Vec3{d(rng), d(rng), d(rng)}};
+    }
+    const TriangleMesh serial = make_triangle_mesh(corners, {}, 1);
+    for (int threads : {2, 3, 0}) {
+        CAPTURE(threads);
+        const TriangleMesh parallel = make_triangle_mesh(corners, {}, threads);
+        CHECK(differences(serial.geometry->bvh, parallel.geometry->bvh) == 0);
+        CHECK(parallel.geometry->input_index == serial.geometry->input_index);
+        CHECK(parallel.geometry->corners == serial.geometry->corners);
+        CHECK(same_box(parallel.geometry->box, serial.geometry->box));
     }
 }

@@ -297,6 +297,14 @@ struct ParallelBuilder {
             SerialBuilder b{items, tasks[k], traversal_cost};
             tasks[k].depth = b.build(e.begin, e.end, e.depth);
         });
+        if (top.size() == 1) {
+            // The whole tree was one task: its arrays are the tree's.
+            bvh.nodes = std::move(tasks[0].nodes);
+            bvh.order = std::move(tasks[0].order);
+            return tasks[0].depth;
+        }
+        bvh.nodes.reserve(2 * items.size());
+        bvh.order.reserve(items.size());
         size_t at = 0, next_task = 0;
         return flatten(at, tasks, next_task, bvh);
     }
@@ -387,8 +395,6 @@ BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost, int thre
             bvh.unbounded.push_back(static_cast<std::int32_t>(i));
     }
     if (!items.empty()) {
-        bvh.nodes.reserve(2 * items.size());
-        bvh.order.reserve(items.size());
         const int workers = worker_count(threads);
         // One task (the serial build) for one worker; else some tasks per worker, as their
         // sizes differ.

@@ -69,7 +69,7 @@ int run_render(const RenderArgs& args) {
 
     auto load_start = std::chrono::steady_clock::now();
     std::vector<std::string> warnings;
-    Scene scene = load_scene(args.scene, &warnings);
+    Scene scene = load_scene(args.scene, &warnings, true, args.threads);
     double load_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     for (const std::string& w : warnings) fmt::print(stderr, "{}\n", w);

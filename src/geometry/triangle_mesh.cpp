@@ -10,27 +10,33 @@
 
 namespace strahl {
 
-TriangleMesh make_triangle_mesh(const std::vector<std::array<Vec3, 3>>& corners,
-                                const std::vector<std::array<Vec3, 3>>& normals) {
+TriangleMesh make_triangle_mesh(std::vector<std::array<Vec3, 3>> corners,
+                                std::vector<std::array<Vec3, 3>> normals, int threads) {
     auto g = std::make_shared<MeshGeometry>();
     std::vector<Bounds> boxes(corners.size());
     for (size_t i = 0; i < corners.size(); ++i)
         for (const Vec3& v : corners[i]) boxes[i].expand(v);
-    BvhTree tree = build_bvh(boxes, kMeshTraversalCost);
+    BvhTree tree = build_bvh(boxes, kMeshTraversalCost, threads);
+    // Only the root is walked; the other nodes go before the triangles are copied, and each
+    // input array as soon as its copy is made, so that no more than one is held twice.
+    tree.nodes.resize(std::min<size_t>(tree.nodes.size(), 1));
+    tree.nodes.shrink_to_fit();
     // Degenerate triangles have boxes too (a point is not empty), so none are left out; a
     // non-finite corner would be, and the readers refuse those.
-    g->corners.reserve(tree.order.size());
+    for (std::int32_t i : tree.order) g->box.expand(boxes[static_cast<size_t>(i)]);
+    boxes = {};
     g->input_index = tree.order;
-    for (std::int32_t i : tree.order) {
-        g->corners.push_back(corners[static_cast<size_t>(i)]);
-        if (!normals.empty()) g->normals.push_back(normals[static_cast<size_t>(i)]);
-        g->box.expand(boxes[static_cast<size_t>(i)]);
+    g->corners.reserve(tree.order.size());
+    for (std::int32_t i : tree.order) g->corners.push_back(corners[static_cast<size_t>(i)]);
+    corners = {};
+    if (!normals.empty()) {
+        g->normals.reserve(tree.order.size());
+        for (std::int32_t i : tree.order) g->normals.push_back(normals[static_cast<size_t>(i)]);
+        normals = {};
     }
     // The leaves now index the reordered corners directly.
     for (size_t k = 0; k < tree.order.size(); ++k) tree.order[k] = static_cast<std::int32_t>(k);
     tree.unbounded.clear();
-    tree.nodes.resize(std::min<size_t>(tree.nodes.size(), 1));
-    tree.nodes.shrink_to_fit();
     g->bvh = std::move(tree);
     return TriangleMesh{std::move(g)};
 }

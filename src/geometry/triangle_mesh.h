@@ -38,10 +38,11 @@ struct TriangleMesh {
     std::shared_ptr<const MeshGeometry> geometry;
 };
 
-/// Builds the mesh's BVH and stores its triangles in leaf order. `normals` is empty or has one
-/// entry per triangle.
-TriangleMesh make_triangle_mesh(const std::vector<std::array<Vec3, 3>>& corners,
-                                const std::vector<std::array<Vec3, 3>>& normals);
+/// Builds the mesh's BVH (on `threads` workers, 0: all cores; the same tree for any number) and
+/// stores its triangles in leaf order. `normals` is empty or has one entry per triangle. Both
+/// are taken by value: moved in, each is freed as soon as it is copied into leaf order.
+TriangleMesh make_triangle_mesh(std::vector<std::array<Vec3, 3>> corners,
+                                std::vector<std::array<Vec3, 3>> normals, int threads = 1);
 
 /// The nearest triangle hit within `range`; Hit::element names the triangle.
 std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range range);

@@ -2,6 +2,7 @@
 // intersect/pieces.h) into the tree of accel/bvh_tree.h, the shapes copied in leaf order.
 #include "intersect/scene_bvh.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include "intersect/pieces.h"
@@ -32,7 +33,7 @@ void fill_sphere_lanes(Bvh& bvh) {
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Primitive>& primitives, int threads) {
+Bvh build_bvh(const std::vector<Primitive>& primitives, int threads, bool keep_nodes) {
     auto start = std::chrono::steady_clock::now();
     // Boxes are slots of the tree; a primitive in pieces has several, and then each box's
     // primitive and piece are noted (from the first primitive in pieces on).
@@ -76,6 +77,10 @@ Bvh build_bvh(const std::vector<Primitive>& primitives, int threads) {
         for (std::int32_t& box : bvh.unbounded) box = prim_of[static_cast<size_t>(box)];
     }
     collapse_to_octs(bvh);
+    if (!keep_nodes) {
+        bvh.nodes.resize(std::min<size_t>(bvh.nodes.size(), 1));
+        bvh.nodes.shrink_to_fit();
+    }
     bvh.shapes.reserve(bvh.order.size());
     for (std::int32_t i : bvh.order) bvh.shapes.push_back(primitives[static_cast<size_t>(i)].shape);
     fill_sphere_lanes(bvh);

@@ -29,7 +29,9 @@ struct Bvh : BvhTree {
 
 /// Builds the hierarchy over the scene's primitives; BvhTree::order indexes Scene::primitives.
 /// Its build_seconds include the meshes' own trees, built when they were loaded. The tree is
-/// built on `threads` workers (0: all cores), the same for any number.
-Bvh build_bvh(const std::vector<Primitive>& primitives, int threads = 1);
+/// built on `threads` workers (0: all cores), the same for any number. The walks read the
+/// root node, the pairs and the octs; the other nodes are dropped before the shapes are copied
+/// (two fifths of the tree's memory) unless `keep_nodes` (for tests of the tree's structure).
+Bvh build_bvh(const std::vector<Primitive>& primitives, int threads = 1, bool keep_nodes = false);
 
 }  // namespace strahl

@@ -59,6 +59,7 @@ struct Builder {
     std::optional<SourceLoc> image_at, camera_at, ambient_at;
     std::map<std::string, int, std::less<>> material_ids;  ///< named materials, and "default"
     std::vector<bool> material_used;                       ///< parallel to scene.materials
+    int threads = 1;                                       ///< for meshes' trees
 
     void file(const syntax::File& f);
     void top_level_param(const syntax::Param& p, const syntax::File& f);
@@ -292,6 +293,7 @@ void Builder::mesh(const syntax::Block& b, const syntax::File& f) {
     if (r.has("smooth")) placement.smooth_degrees = r.number("smooth", 30.0, between(0.0, 180.0));
     placement.to_world = read_transform(r);
     placement.material = shape_material(r, f);
+    placement.threads = threads;
     r.finish();
     add_mesh(scene, std::move(mesh), placement);
 }
@@ -367,8 +369,9 @@ void Builder::include(const syntax::Param& p, const syntax::File& f) {
 }  // namespace
 
 Scene build_scene(const syntax::File& root, const IncludeReader& read_include,
-                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings) {
-    Builder b{read_include, read_mesh_file, {}, {}, {}, {}, {}, {}, {}};
+                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings,
+                  int threads) {
+    Builder b{read_include, read_mesh_file, {}, {}, {}, {}, {}, {}, {}, threads};
     b.scene.source = root.name;
     b.scene.materials.push_back(default_material());
     b.material_ids.emplace(b.scene.materials[0].name, 0);

@@ -23,8 +23,10 @@ using IncludeReader =
 using MeshReader = std::function<Mesh(const std::string& path, const SourceLoc& file_loc)>;
 
 /// Builds the Scene described by `root`. Throws InputError at the first problem. Warnings
-/// ("file:line:col: warning: ...") are appended to *warnings when it is not null.
+/// ("file:line:col: warning: ...") are appended to *warnings when it is not null. Meshes'
+/// trees are built on `threads` workers (0: all cores).
 Scene build_scene(const syntax::File& root, const IncludeReader& read_include,
-                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings = nullptr);
+                  const MeshReader& read_mesh_file, std::vector<std::string>* warnings = nullptr,
+                  int threads = 1);
 
 }  // namespace strahl

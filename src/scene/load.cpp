@@ -72,10 +72,10 @@ Mesh read_scene_mesh(const std::string& path, const SourceLoc& file_loc) {
 }
 
 Scene build(Format format, std::string_view text, const std::string& name,
-            std::vector<std::string>* warnings, bool camera_required) {
+            std::vector<std::string>* warnings, bool camera_required, int threads = 1) {
     Scene scene = format == Format::nff ? read_nff(text, name, warnings, camera_required)
                                         : build_scene(parse_text(text, name), read_include,
-                                                      read_scene_mesh, warnings);
+                                                      read_scene_mesh, warnings, threads);
     if (camera_required && !scene.has_camera)
         throw InputError(SourceLoc{name, 1, 1},
                          "scene has no camera: add a 'perspective { ... }' or "
@@ -85,16 +85,16 @@ Scene build(Format format, std::string_view text, const std::string& name,
 
 }  // namespace
 
-Scene load_scene(const std::string& path, std::vector<std::string>* warnings,
-                 bool camera_required) {
-    if (is_mesh_file(path)) return scene_from_mesh_file(path);
+Scene load_scene(const std::string& path, std::vector<std::string>* warnings, bool camera_required,
+                 int threads) {
+    if (is_mesh_file(path)) return scene_from_mesh_file(path, threads);
     Format format = check_extension(path, false);
     std::string reason;
     std::optional<std::string> text = read_file(path, reason);
     if (!text) {
         throw InputError(SourceLoc{path, 0, 0}, "cannot open scene file '" + path + "': " + reason);
     }
-    return build(format, *text, path, warnings, camera_required);
+    return build(format, *text, path, warnings, camera_required, threads);
 }
 
 Scene load_scene_from_string(std::string_view text, const std::string& name,

@@ -16,9 +16,10 @@ namespace strahl {
 /// is "cannot open scene file 'X': No such file or directory" with loc.file = the path and no
 /// line). Warnings (e.g. a material never used) are appended to *warnings as full
 /// "file:line:col: warning: ..." strings if warnings != nullptr. A scene without a camera is an
-/// error unless `camera_required` is false (volume mode fits its own view).
+/// error unless `camera_required` is false (volume mode fits its own view). Meshes' trees are
+/// built on `threads` workers (0: all cores), the same for any number.
 Scene load_scene(const std::string& path, std::vector<std::string>* warnings = nullptr,
-                 bool camera_required = true);
+                 bool camera_required = true, int threads = 1);
 
 /// The same for text in memory; `name` is the file name used in diagnostics and for resolving
 /// includes relative to it. A name without an extension is read as a .scene file.

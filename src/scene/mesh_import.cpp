@@ -110,7 +110,7 @@ void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement) {
     info.loc = placement.loc;
     info.primitive = scene.primitives.size();
     Primitive p;
-    p.shape = make_triangle_mesh(corners, corner_normals);
+    p.shape = make_triangle_mesh(std::move(corners), std::move(corner_normals), placement.threads);
     p.material = placement.material;
     p.name = placement.name;
     p.loc = placement.loc;
@@ -120,7 +120,7 @@ void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement) {
     scene.meshes.push_back(std::move(info));
 }
 
-Scene scene_from_mesh_file(const std::string& path) {
+Scene scene_from_mesh_file(const std::string& path, int threads) {
     Mesh mesh = read_mesh(path);
     Scene scene;
     scene.source = path;
@@ -136,6 +136,7 @@ Scene scene_from_mesh_file(const std::string& path) {
     placement.name = std::filesystem::path(path).stem().string();
     placement.loc = SourceLoc{path, 0, 0};
     placement.material = 1;
+    placement.threads = threads;
     if (mesh.normals.empty()) placement.smooth_degrees = 30.0;
     add_mesh(scene, std::move(mesh), placement);
 

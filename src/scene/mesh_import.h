@@ -20,6 +20,7 @@ struct MeshPlacement {
     /// Smooth shading: vertex normals averaged over the faces within this angle (degrees) of
     /// each face; none: the file's normals if it has them, else flat.
     std::optional<double> smooth_degrees;
+    int threads = 1;  ///< workers for the mesh's tree (0: all cores)
 };
 
 /// Appends the mesh to the scene as one TriangleMesh primitive and records the mesh (in world
@@ -28,7 +29,8 @@ void add_mesh(Scene& scene, Mesh mesh, const MeshPlacement& placement);
 
 /// A scene of one mesh file (.obj .stl .ply .off): the mesh in a neutral material, a camera
 /// looking at it from the front, above and to the right, a light beside the camera.
-Scene scene_from_mesh_file(const std::string& path);
+/// Its tree is built on `threads` workers (0: all cores).
+Scene scene_from_mesh_file(const std::string& path, int threads = 1);
 
 bool is_mesh_file(const std::string& path);
 
