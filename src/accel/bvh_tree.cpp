@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "core/parallel.h"
+#include "core/zeroed_pages.h"
 
 namespace strahl {
 
@@ -23,6 +24,9 @@ struct Item {
     Vec3 centroid;
     std::int32_t index;
 };
+
+/// The build's copy of the boxes.
+using Items = BigArray<Item>;
 
 /// What becomes of the node over items[begin, end): its box, and either a leaf or a split at
 /// `mid` (the items reordered so that the children hold [begin, mid) and [mid, end)).
@@ -56,8 +60,8 @@ struct Bins {
 /// there are many items. Slices are folded in order with the serial fold's min and max (each
 /// keeps the first of equal values), so the boxes are the serial ones to the bit, signed
 /// zeros included, and the counts are exact.
-Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
-                double traversal_cost, int threads = 1) {
+Decision decide(Items& items, size_t begin, size_t end, int depth, double traversal_cost,
+                int threads = 1) {
     Decision d;
     Bounds centroids;
     const size_t parts = end - begin >= kMinParallelItems && threads != 1
@@ -196,13 +200,13 @@ Decision decide(std::vector<Item>& items, size_t begin, size_t end, int depth,
 
 /// A subtree built on its own: its nodes depth first with offsets into its own arrays.
 struct Subtree {
-    std::vector<BvhNode> nodes;
-    std::vector<std::int32_t> order;
+    BigArray<BvhNode> nodes;
+    BigArray<std::int32_t> order;
     int depth = 0;
 };
 
 struct SerialBuilder {
-    std::vector<Item>& items;
+    Items& items;
     Subtree& out;
     double traversal_cost;
 
@@ -242,7 +246,7 @@ struct ParallelBuilder {
         size_t begin = 0, end = 0;
         int depth = 0;
     };
-    std::vector<Item>& items;
+    Items& items;
     double traversal_cost;
     size_t grain;
     int threads;
@@ -385,7 +389,7 @@ void collapse_to_octs(BvhTree& bvh) {
 BvhTree build_bvh(std::span<const Bounds> boxes, double traversal_cost, int threads) {
     auto start = std::chrono::steady_clock::now();
     BvhTree bvh;
-    std::vector<Item> items;
+    Items items;
     items.reserve(boxes.size());
     for (size_t i = 0; i < boxes.size(); ++i) {
         const Bounds& b = boxes[i];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/bounds.h"
+#include "core/zeroed_pages.h"
 
 namespace strahl {
 
@@ -55,15 +56,15 @@ struct OctSpheres {
 struct BvhTree {
     /// nodes[0] is the root (empty: no bounded primitive). Traversal reads only the root and
     /// `pairs`, so the rest may be dropped once built (a mesh does, to save memory).
-    std::vector<BvhNode> nodes;
-    std::vector<BvhPair> pairs;  ///< pairs[0] holds the root's children (if any)
+    BigArray<BvhNode> nodes;
+    BigArray<BvhPair> pairs;  ///< pairs[0] holds the root's children (if any)
     /// octs[0] holds the root's children and their descendants; empty unless collapse_to_octs
     /// was called (the scene's tree: mesh trees serve packets of lines, which walk the pairs).
-    std::vector<BvhOct> octs;
+    BigArray<BvhOct> octs;
     /// oct_spheres[i] belongs to octs[i]; empty unless some oct has sphere lanes (the scene's
     /// tree fills them, intersect/scene_bvh.h).
-    std::vector<OctSpheres> oct_spheres;
-    std::vector<std::int32_t> order;      ///< primitive indices, leaf by leaf
+    BigArray<OctSpheres> oct_spheres;
+    BigArray<std::int32_t> order;         ///< primitive indices, leaf by leaf
     std::vector<std::int32_t> unbounded;  ///< primitives outside the tree
     double build_seconds = 0.0;
     int depth = 0;  ///< longest root-to-leaf path (1 for a lone leaf)

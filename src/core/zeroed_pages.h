@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <new>
+#include <vector>
 
 namespace strahl {
 
@@ -41,5 +42,12 @@ struct ZeroedAllocator {
         return true;
     }
 };
+
+/// An array of many elements built once (a tree's nodes, a mesh's corners), in huge pages where
+/// the kernel has them: each fresh 4 KiB page costs a fault, and on the machines measured the
+/// faults of a scene's set-up cost as much as the tree build. Value-initialised elements are
+/// zero bits (ZeroedAllocator), not their default member values: fill it with push_back.
+template <class T>
+using BigArray = std::vector<T, ZeroedAllocator<T>>;
 
 }  // namespace strahl

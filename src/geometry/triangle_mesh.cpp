@@ -7,15 +7,19 @@
 
 #include "accel/bvh_traversal.h"
 #include "core/numeric.h"
+#include "core/zeroed_pages.h"
 
 namespace strahl {
 
 TriangleMesh make_triangle_mesh(std::vector<std::array<Vec3, 3>> corners,
                                 std::vector<std::array<Vec3, 3>> normals, int threads) {
     auto g = std::make_shared<MeshGeometry>();
-    std::vector<Bounds> boxes(corners.size());
-    for (size_t i = 0; i < corners.size(); ++i)
-        for (const Vec3& v : corners[i]) boxes[i].expand(v);
+    BigArray<Bounds> boxes;
+    boxes.reserve(corners.size());
+    for (const auto& c : corners) {
+        Bounds& box = boxes.emplace_back(Bounds{});
+        for (const Vec3& v : c) box.expand(v);
+    }
     BvhTree tree = build_bvh(boxes, kMeshTraversalCost, threads);
     // Only the root is walked; the other nodes go before the triangles are copied, and each
     // input array as soon as its copy is made, so that no more than one is held twice.
@@ -25,7 +29,7 @@ TriangleMesh make_triangle_mesh(std::vector<std::array<Vec3, 3>> corners,
     // non-finite corner would be, and the readers refuse those.
     for (std::int32_t i : tree.order) g->box.expand(boxes[static_cast<size_t>(i)]);
     boxes = {};
-    g->input_index = tree.order;
+    g->input_index.assign(tree.order.begin(), tree.order.end());
     g->corners.reserve(tree.order.size());
     for (std::int32_t i : tree.order) g->corners.push_back(corners[static_cast<size_t>(i)]);
     corners = {};

@@ -14,6 +14,7 @@
 #include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
+#include "core/zeroed_pages.h"
 #include "geometry/crossing.h"
 #include "geometry/on_surface.h"
 #include "geometry/triangle.h"
@@ -24,10 +25,10 @@ namespace strahl {
 struct MeshGeometry {
     /// The corners of each triangle, counter-clockwise from outside, in the BVH's leaf order:
     /// a leaf's triangles lie side by side in memory.
-    std::vector<std::array<Vec3, 3>> corners;
+    BigArray<std::array<Vec3, 3>> corners;
     /// Unit normals at the corners for smooth shading, in the same order; empty for a flat
     /// mesh. A triangle with a zero normal at any corner is shaded flat.
-    std::vector<std::array<Vec3, 3>> normals;
+    BigArray<std::array<Vec3, 3>> normals;
     /// Each triangle's index in the input, for messages: Hit::element is the leaf-order index.
     std::vector<std::int32_t> input_index;
     BvhTree bvh;  ///< order[] is the identity: the corners are stored in leaf order already

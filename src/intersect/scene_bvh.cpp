@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "core/zeroed_pages.h"
 #include "intersect/pieces.h"
 
 namespace strahl {
@@ -13,7 +14,7 @@ namespace {
 
 /// Marks the octs' children that are leaves of one sphere and copies the spheres beside them.
 void fill_sphere_lanes(Bvh& bvh) {
-    std::vector<OctSpheres> spheres(bvh.octs.size());
+    BigArray<OctSpheres> spheres(bvh.octs.size());
     bool any = false;
     for (size_t i = 0; i < bvh.octs.size(); ++i) {
         BvhOct& q = bvh.octs[i];
@@ -37,7 +38,7 @@ Bvh build_bvh(const std::vector<Primitive>& primitives, int threads, bool keep_n
     auto start = std::chrono::steady_clock::now();
     // Boxes are slots of the tree; a primitive in pieces has several, and then each box's
     // primitive and piece are noted (from the first primitive in pieces on).
-    std::vector<Bounds> boxes;
+    BigArray<Bounds> boxes;
     boxes.reserve(primitives.size());
     std::vector<std::int32_t> prim_of;
     std::vector<BvhPiece> piece_of;

@@ -20,7 +20,7 @@ struct BvhPiece {
 };
 
 struct Bvh : BvhTree {
-    std::vector<Shape> shapes;  ///< the shapes in leaf order (as `order`), contiguous for speed
+    BigArray<Shape> shapes;  ///< the shapes in leaf order (as `order`), contiguous for speed
     /// pieces[k] for slot k; empty when no primitive is in pieces. A query meets a piece's
     /// primitive whole (so a nearest hit may come from another piece's box, and the same hit
     /// twice), and a query that counts crossings keeps only the piece's own (keep_own).
