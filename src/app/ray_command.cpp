@@ -50,7 +50,7 @@ void keep_only(Scene& scene, const std::vector<std::string>& labels) {
                 fmt::format("--only '{}': no object of {} has this label ({})", label, scene.source,
                             known.empty() ? "it labels none" : "its labels: " + known));
         }
-    std::vector<Primitive> kept;
+    Primitives kept;
     std::vector<long> moved_to(scene.primitives.size(), -1);
     for (size_t i = 0; i < scene.primitives.size(); ++i)
         if (std::find(labels.begin(), labels.end(), scene.primitives[i].name) != labels.end()) {

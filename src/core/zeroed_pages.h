@@ -43,11 +43,28 @@ struct ZeroedAllocator {
     }
 };
 
-/// An array of many elements built once (a tree's nodes, a mesh's corners), in huge pages where
-/// the kernel has them: each fresh 4 KiB page costs a fault, and on the machines measured the
-/// faults of a scene's set-up cost as much as the tree build. Value-initialised elements are
-/// zero bits (ZeroedAllocator), not their default member values: fill it with push_back.
+/// The same pages for arrays of anything: elements are constructed as std::allocator's are.
 template <class T>
-using BigArray = std::vector<T, ZeroedAllocator<T>>;
+struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U>
+    HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) {
+        if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
+        return static_cast<T*>(allocate_zeroed(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept { free_zeroed(p, n * sizeof(T)); }
+    template <class U>
+    bool operator==(const HugePageAllocator<U>&) const noexcept {
+        return true;
+    }
+};
+
+/// An array of many elements built once (the primitives, a tree's nodes, a mesh's corners), in
+/// huge pages where the kernel has them: each fresh 4 KiB page costs a fault, and on the
+/// machines measured the faults of a large scene's set-up cost as much as its tree build.
+template <class T>
+using BigArray = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace strahl

@@ -34,7 +34,7 @@ void fill_sphere_lanes(Bvh& bvh) {
 
 }  // namespace
 
-Bvh build_bvh(const std::vector<Primitive>& primitives, int threads, bool keep_nodes) {
+Bvh build_bvh(const Primitives& primitives, int threads, bool keep_nodes) {
     auto start = std::chrono::steady_clock::now();
     // Boxes are slots of the tree; a primitive in pieces has several, and then each box's
     // primitive and piece are noted (from the first primitive in pieces on).

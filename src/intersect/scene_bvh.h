@@ -32,6 +32,6 @@ struct Bvh : BvhTree {
 /// built on `threads` workers (0: all cores), the same for any number. The walks read the
 /// root node, the pairs and the octs; the other nodes are dropped before the shapes are copied
 /// (two fifths of the tree's memory) unless `keep_nodes` (for tests of the tree's structure).
-Bvh build_bvh(const std::vector<Primitive>& primitives, int threads = 1, bool keep_nodes = false);
+Bvh build_bvh(const Primitives& primitives, int threads = 1, bool keep_nodes = false);
 
 }  // namespace strahl

@@ -9,6 +9,7 @@
 
 #include "core/diag.h"
 #include "core/math.h"
+#include "core/zeroed_pages.h"
 #include "geometry/shape.h"
 #include "mesh/mesh.h"
 
@@ -82,6 +83,9 @@ struct Primitive {
     SourceLoc loc;     ///< where the shape was defined
 };
 
+/// The scene's primitives: a large NFF database has millions.
+using Primitives = BigArray<Primitive>;
+
 /// A mesh placed in the scene: one primitive (a TriangleMesh shape), and the mesh itself (in
 /// world coordinates, welded or not as the file was), kept for volume mode's checks: the
 /// divergence theorem and the open or inconsistent edges.
@@ -102,7 +106,7 @@ struct Scene {
     Color ambient{0.0};  ///< ambient light, colour times intensity
     std::vector<Light> lights;
     std::vector<Material> materials;  ///< materials[0] is the default material
-    std::vector<Primitive> primitives;
+    Primitives primitives;
     std::vector<MeshInfo> meshes;
 };
 

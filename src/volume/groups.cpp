@@ -7,7 +7,7 @@
 
 namespace strahl {
 
-std::vector<std::vector<std::size_t>> overlap_groups(const std::vector<Primitive>& solids) {
+std::vector<std::vector<std::size_t>> overlap_groups(const Primitives& solids) {
     const std::size_t n = solids.size();
     std::vector<Bounds> boxes(n);
     Bounds all;

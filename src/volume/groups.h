@@ -11,6 +11,6 @@ namespace strahl {
 
 /// The groups as lists of indices into `solids`, each list in increasing order and the groups
 /// in the order of their first solid. Boxes that touch overlap.
-std::vector<std::vector<std::size_t>> overlap_groups(const std::vector<Primitive>& solids);
+std::vector<std::vector<std::size_t>> overlap_groups(const Primitives& solids);
 
 }  // namespace strahl

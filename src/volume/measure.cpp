@@ -38,7 +38,7 @@ double standard_error(const std::vector<double>& v) {
 }
 
 /// Half the diagonal of the solids' box: the size the groups share the rays by.
-double half_diagonal(const std::vector<Primitive>& solids) {
+double half_diagonal(const Primitives& solids) {
     Bounds box;
     for (const Primitive& p : solids) box.expand(bounds(p.shape));
     return 0.5 * glm::length(box.extent());

@@ -50,13 +50,13 @@ std::optional<std::pair<Vec3, double>> bounding_ball(const Shape& shape) {
     return std::nullopt;
 }
 
-Bounds solids_bounds(const std::vector<Primitive>& solids) {
+Bounds solids_bounds(const Primitives& solids) {
     Bounds box;
     for (const Primitive& p : solids) box.expand(bounds(p.shape));
     return box;
 }
 
-VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& dir, double margin) {
+VolumeView fit_parallel_view(const Primitives& solids, const Vec3& dir, double margin) {
     VolumeView v;
     v.projection = VolumeProjection::parallel;
     v.forward = glm::normalize(dir);
@@ -100,7 +100,7 @@ VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& d
     return v;
 }
 
-VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& dir, double distance,
+VolumeView fit_central_view(const Primitives& solids, const Vec3& dir, double distance,
                             double margin) {
     Bounds box = solids_bounds(solids);
     VolumeView v;

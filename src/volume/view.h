@@ -38,12 +38,12 @@ Vec3 default_view_direction();
 /// Parallel rays along `dir` through a window around the solids' projection (each solid
 /// bounded by its box and, where tighter, its bounding sphere), enlarged by `margin` (> 1, so
 /// no ray on the border can meet them), in front of them all.
-VolumeView fit_parallel_view(const std::vector<Primitive>& solids, const Vec3& dir, double margin);
+VolumeView fit_parallel_view(const Primitives& solids, const Vec3& dir, double margin);
 
 /// A camera on the line through the centre of the solids' box along `dir`, `distance` times
 /// the box's half-diagonal away (> 1), looking at that centre, with an image just wide enough
 /// (times `margin`) for the box.
-VolumeView fit_central_view(const std::vector<Primitive>& solids, const Vec3& dir, double distance,
+VolumeView fit_central_view(const Primitives& solids, const Vec3& dir, double distance,
                             double margin);
 
 /// The scene's camera as a view: perspective → central, orthographic → parallel; the image's
