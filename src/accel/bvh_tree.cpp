@@ -301,14 +301,16 @@ struct ParallelBuilder {
             SerialBuilder b{items, tasks[k], traversal_cost};
             tasks[k].depth = b.build(e.begin, e.end, e.depth);
         });
+        const size_t count = items.size();
+        items = Items{};  // the subtrees hold all they need: the memory back for the copies
         if (top.size() == 1) {
             // The whole tree was one task: its arrays are the tree's.
             bvh.nodes = std::move(tasks[0].nodes);
             bvh.order = std::move(tasks[0].order);
             return tasks[0].depth;
         }
-        bvh.nodes.reserve(2 * items.size());
-        bvh.order.reserve(items.size());
+        bvh.nodes.reserve(2 * count);
+        bvh.order.reserve(count);
         size_t at = 0, next_task = 0;
         return flatten(at, tasks, next_task, bvh);
     }
