@@ -21,6 +21,7 @@ add_executable(strahl_tests
     test_aov.cpp
     test_box.cpp
     test_bvh.cpp
+    test_big_arrays.cpp
     test_bvh_build.cpp
     test_camera.cpp
     test_cone.cpp
