@@ -10,12 +10,12 @@ const std::string FileName::kNoName;
 
 FileName::FileName(std::string_view name) : name_(&kNoName) {
     if (name.empty()) return;
-    // A node-based set: its strings never move, so the addresses handed out stay valid. It is
-    // never destroyed, for positions held by objects that outlive main's return.
-    static std::mutex mutex;
+    // A node-based set: its strings never move, so the addresses handed out stay valid. Neither
+    // it nor its lock is ever destroyed, for positions made or held during static destruction.
+    static auto* mutex = new std::mutex;
     static auto* names = new std::unordered_set<std::string>;
     std::string key(name);
-    const std::lock_guard<std::mutex> lock(mutex);
+    const std::lock_guard<std::mutex> lock(*mutex);
     name_ = &*names->insert(std::move(key)).first;
 }
 
