@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "core/cancel.h"
 #include "core/diag.h"
@@ -305,10 +307,22 @@ void check_view(const MeasuredSolids& solids, const VolumeView& view, const Latt
         all_crossings(solids.scene, &solids.bvh, ray, crossings);
         if (crossings.empty()) continue;
         const int prim = crossings[0].prim;
-        const char* hint = view.scene_camera
-                               ? "widen the camera's view or move it back, or let strahl fit a "
-                                 "view by leaving out --camera scene"
-                               : "widen the view with --margin";
+        // A fitted window holds the solids' bounds with a margin, so only rounding puts a
+        // solid on its border: coordinates far from the origin lie far apart for its size.
+        const double far = max_abs_component(view.origin);
+        const double spacing = far * std::numeric_limits<double>::epsilon();
+        const double size = std::max(view.half_width, view.half_height);
+        const std::string hint =
+            view.scene_camera
+                ? std::string(
+                      "widen the camera's view or move it back, or let strahl fit a "
+                      "view by leaving out --camera scene")
+                : fmt::format(
+                      "the window was fitted round it, so only rounding puts it on the "
+                      "border: the view lies {:.3g} from the origin, where coordinates "
+                      "lie {:.2g} apart, {:.2g} of the window's half size; move the "
+                      "solids nearer the origin, or widen the view with --margin",
+                      far, spacing, spacing / size);
         throw solid_error(
             solids, prim,
             fmt::format("{} is not wholly inside the view: a ray on the border of the {} meets "
@@ -351,6 +365,16 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
             Scratch& s = scratch[static_cast<size_t>(worker)];
             RowResult& row = results[r];
             auto [begin, end] = lattice.row_range(r);
+            // A refined cell is cast where any of its sub-cells may lie in the window, not
+            // only where this lattice's one ray does: a cell wider than the window's margin
+            // can reach into the solid with its ray outside, and its sub-rays inside were
+            // lost (a unit box at 16 rays per side measured 5 bars low).
+            int first = begin, last = end;
+            if (options.refine) {
+                first = std::min(first, options.refine->begin[r]);
+                last = std::max(last, options.refine->begin[r] +
+                                          static_cast<int>(options.refine->cells[r].size()));
+            }
             // Neighbours along the row walk the trees together, then add up in order.
             std::vector<Pending> pending;
             auto flush = [&] {
@@ -359,9 +383,10 @@ Estimate estimate_volume(const MeasuredSolids& solids, const VolumeView& view,
                 });
                 pending.clear();
             };
-            for (int i = begin; i < end; ++i) {
+            for (int i = first; i < last; ++i) {
                 const std::uint64_t cell = r * (1ull << 32) + static_cast<std::uint32_t>(i);
                 const bool refine = options.refine && options.refine->refined(r, i);
+                if (!refine && (i < begin || i >= end)) continue;  // its ray is outside
                 const int n = refine ? split : 1;
                 const int quarter = (i & 1) + 2 * static_cast<int>(r & 1);
                 row.refined += refine ? 1 : 0;
