@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <new>
+#include <vector>
 
 namespace strahl {
 
@@ -41,5 +42,29 @@ struct ZeroedAllocator {
         return true;
     }
 };
+
+/// The same pages for arrays of anything: elements are constructed as std::allocator's are.
+template <class T>
+struct HugePageAllocator {
+    using value_type = T;
+    HugePageAllocator() = default;
+    template <class U>
+    HugePageAllocator(const HugePageAllocator<U>&) noexcept {}
+    T* allocate(std::size_t n) {
+        if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
+        return static_cast<T*>(allocate_zeroed(n * sizeof(T)));
+    }
+    void deallocate(T* p, std::size_t n) noexcept { free_zeroed(p, n * sizeof(T)); }
+    template <class U>
+    bool operator==(const HugePageAllocator<U>&) const noexcept {
+        return true;
+    }
+};
+
+/// An array of many elements built once (the primitives, a tree's nodes, a mesh's corners), in
+/// huge pages where the kernel has them: each fresh 4 KiB page costs a fault, and on the
+/// machines measured the faults of a large scene's set-up cost as much as its tree build.
+template <class T>
+using BigArray = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace strahl

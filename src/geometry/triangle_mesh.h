@@ -14,6 +14,7 @@
 #include "core/bounds.h"
 #include "core/range.h"
 #include "core/ray.h"
+#include "core/zeroed_pages.h"
 #include "geometry/crossing.h"
 #include "geometry/on_surface.h"
 #include "geometry/triangle.h"
@@ -24,10 +25,10 @@ namespace strahl {
 struct MeshGeometry {
     /// The corners of each triangle, counter-clockwise from outside, in the BVH's leaf order:
     /// a leaf's triangles lie side by side in memory.
-    std::vector<std::array<Vec3, 3>> corners;
+    BigArray<std::array<Vec3, 3>> corners;
     /// Unit normals at the corners for smooth shading, in the same order; empty for a flat
     /// mesh. A triangle with a zero normal at any corner is shaded flat.
-    std::vector<std::array<Vec3, 3>> normals;
+    BigArray<std::array<Vec3, 3>> normals;
     /// Each triangle's index in the input, for messages: Hit::element is the leaf-order index.
     std::vector<std::int32_t> input_index;
     BvhTree bvh;  ///< order[] is the identity: the corners are stored in leaf order already
@@ -38,10 +39,11 @@ struct TriangleMesh {
     std::shared_ptr<const MeshGeometry> geometry;
 };
 
-/// Builds the mesh's BVH and stores its triangles in leaf order. `normals` is empty or has one
-/// entry per triangle.
-TriangleMesh make_triangle_mesh(const std::vector<std::array<Vec3, 3>>& corners,
-                                const std::vector<std::array<Vec3, 3>>& normals);
+/// Builds the mesh's BVH (on `threads` workers, 0: all cores; the same tree for any number) and
+/// stores its triangles in leaf order. `normals` is empty or has one entry per triangle. Both
+/// are taken by value: moved in, each is freed as soon as it is copied into leaf order.
+TriangleMesh make_triangle_mesh(std::vector<std::array<Vec3, 3>> corners,
+                                std::vector<std::array<Vec3, 3>> normals, int threads = 1);
 
 /// The nearest triangle hit within `range`; Hit::element names the triangle.
 std::optional<Hit> first_hit(const TriangleMesh& mesh, const Ray& ray, Range range);

@@ -20,7 +20,7 @@ struct BvhPiece {
 };
 
 struct Bvh : BvhTree {
-    std::vector<Shape> shapes;  ///< the shapes in leaf order (as `order`), contiguous for speed
+    BigArray<Shape> shapes;  ///< the shapes in leaf order (as `order`), contiguous for speed
     /// pieces[k] for slot k; empty when no primitive is in pieces. A query meets a piece's
     /// primitive whole (so a nearest hit may come from another piece's box, and the same hit
     /// twice), and a query that counts crossings keeps only the piece's own (keep_own).
@@ -28,7 +28,10 @@ struct Bvh : BvhTree {
 };
 
 /// Builds the hierarchy over the scene's primitives; BvhTree::order indexes Scene::primitives.
-/// Its build_seconds include the meshes' own trees, built when they were loaded.
-Bvh build_bvh(const std::vector<Primitive>& primitives);
+/// Its build_seconds include the meshes' own trees, built when they were loaded. The tree is
+/// built on `threads` workers (0: all cores), the same for any number. The walks read the
+/// root node, the pairs and the octs; the other nodes are dropped before the shapes are copied
+/// (two fifths of the tree's memory) unless `keep_nodes` (for tests of the tree's structure).
+Bvh build_bvh(const Primitives& primitives, int threads = 1, bool keep_nodes = false);
 
 }  // namespace strahl
