@@ -205,13 +205,19 @@ TEST_CASE("EXR keeps values above one, 8-bit formats clamp them", "[io]") {
     CHECK(read_image((dir.path / "ldr.png").string()).get(0, 0).r == Approx(1.0));
 }
 
-TEST_CASE("a region image records its place in the full frame", "[io]") {
-    TempDir dir;
+/// An 8x4 region at (16, 8) of a 64x48 frame.
+static Image frame_region() {
     Image img = gradient(8, 4);
     img.x_origin = 16;
     img.y_origin = 8;
     img.full_width = 64;
     img.full_height = 48;
+    return img;
+}
+
+TEST_CASE("a region image records its place in the full frame", "[io]") {
+    TempDir dir;
+    Image img = frame_region();
     for (std::string ext : {"exr", "tif"}) {
         INFO(ext);
         write_image((dir.path / ("region." + ext)).string(), img);
@@ -226,12 +232,7 @@ TEST_CASE("a region image records its place in the full frame", "[io]") {
 TEST_CASE("strahl's PNG and PPM are OpenImageIO's, byte for byte", "[io]") {
     // A whole frame, a region of one (its oFFs), and a frame of several IDAT chunks.
     TempDir dir;
-    Image region = gradient(8, 4);
-    region.x_origin = 16;
-    region.y_origin = 8;
-    region.full_width = 64;
-    region.full_height = 48;
-    for (const Image& img : {gradient(17, 9), region, noise(160, 120)}) {
+    for (const Image& img : {gradient(17, 9), frame_region(), noise(160, 120)}) {
         INFO(img.width << "x" << img.height << " at " << img.x_origin << " " << img.y_origin);
         CHECK(encode_png(img) == written_by_openimageio(dir.path / "oiio.png", img));
         CHECK(encode_ppm(img) == written_by_openimageio(dir.path / "oiio.ppm", img));
