@@ -61,4 +61,17 @@ inline std::string strahl(const std::string& args) {
     return "'" + kStrahl + "' " + args;
 }
 
+/// A small scene with work in every part of the image (a checkered floor, a mirror ball and a
+/// glass ball, one light), its first line blank and its second the image statement `image`.
+inline std::string mirror_and_glass_scene(const std::string& image) {
+    return "\n" + image + "\n" + R"(perspective { eye 0 1 -4  look_at 0 0.5 0  fov 50 }
+point_light { position 3 5 -3 }
+material "mirror" { color 0.9 0.9 0.9 reflect 0.8 diffuse 0.1 }
+material "glass" { color 1 1 1 diffuse 0 transparency 0.9 ior 1.5 }
+plane { point 0 0 0 normal 0 1 0 material { checker { even 1 1 1 odd 0.1 0.1 0.1 size 0.5 } } }
+sphere { center -0.6 0.5 0 radius 0.5 material "mirror" }
+sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
+)";
+}
+
 }  // namespace cli_sandbox

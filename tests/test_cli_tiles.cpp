@@ -11,16 +11,8 @@ using namespace cli_sandbox;
 namespace {
 
 // Odd sizes, so the tiles' edges fall unevenly; a mirror and glass, so every tile has work.
-const char* kScene = R"(
-image { width 41 height 29 samples 1 background 0.2 0.3 0.5 }
-perspective { eye 0 1 -4  look_at 0 0.5 0  fov 50 }
-point_light { position 3 5 -3 }
-material "mirror" { color 0.9 0.9 0.9 reflect 0.8 diffuse 0.1 }
-material "glass" { color 1 1 1 diffuse 0 transparency 0.9 ior 1.5 }
-plane { point 0 0 0 normal 0 1 0 material { checker { even 1 1 1 odd 0.1 0.1 0.1 size 0.5 } } }
-sphere { center -0.6 0.5 0 radius 0.5 material "mirror" }
-sphere { center 0.6 0.5 -0.5 radius 0.5 material "glass" }
-)";
+const std::string kScene =
+    mirror_and_glass_scene("image { width 41 height 29 samples 1 background 0.2 0.3 0.5 }");
 
 std::string render_tiles(const std::string& args) {
     return "'" STRAHL_SOURCE_DIR "/tools/render-tiles' --strahl '" + kStrahl + "' " + args;

@@ -58,6 +58,17 @@ std::string tetra(bool inwards, const std::string& turn_one = "") {
 }
 const double kTetra = 8.0 / 3.0;  // the cube [-1, 1]³ less its four corner tetrahedra (4/3 each)
 
+/// Both meshes in one, as one file holds them.
+Mesh join(Mesh a, const Mesh& b) {
+    auto base = static_cast<std::int32_t>(a.positions.size());
+    a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
+    for (auto t : b.triangles) {
+        for (auto& i : t) i += base;
+        a.triangles.push_back(t);
+    }
+    return a;
+}
+
 }  // namespace
 
 TEST_CASE("volume solids: a sphere beside any open surface measures the sphere", "[volume]") {
@@ -131,15 +142,6 @@ TEST_CASE("volume solids: meshes shell by shell, cavities kept, inside-out shell
     auto inward = [](Mesh m) {
         for (auto& t : m.triangles) std::swap(t[1], t[2]);
         return m;
-    };
-    auto join = [](Mesh a, const Mesh& b) {
-        auto base = static_cast<std::int32_t>(a.positions.size());
-        a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
-        for (auto t : b.triangles) {
-            for (auto& i : t) i += base;
-            a.triangles.push_back(t);
-        }
-        return a;
     };
     const Mesh outer = make_cube_mesh(Vec3{0.0}, Vec3{2.0});
     const Mesh inner = make_cube_mesh(Vec3{0.5}, Vec3{1.5});
@@ -389,15 +391,6 @@ TEST_CASE("volume solids: faces that lie on one another are each crossed", "[vol
     auto write = [&](const std::string& name, const Mesh& m) {
         write_stl_binary(m, (dir / name).string());
         return (dir / name).string();
-    };
-    auto join = [](Mesh a, const Mesh& b) {
-        auto base = static_cast<std::int32_t>(a.positions.size());
-        a.positions.insert(a.positions.end(), b.positions.begin(), b.positions.end());
-        for (auto t : b.triangles) {
-            for (auto& i : t) i += base;
-            a.triangles.push_back(t);
-        }
-        return a;
     };
     const Mesh cube = make_cube_mesh(Vec3{0.0}, Vec3{1.0});
     const Mesh half = make_cube_mesh(Vec3{0.0}, Vec3{1.0, 1.0, 0.5});  // on the cube's floor

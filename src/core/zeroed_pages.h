@@ -16,34 +16,7 @@ void* allocate_zeroed(std::size_t bytes);
 /// Frees what allocate_zeroed returned for the same `bytes`.
 void free_zeroed(void* p, std::size_t bytes) noexcept;
 
-/// A std::allocator whose value-initialisation leaves the zeros alone: a new
-/// std::vector<float, ZeroedAllocator<float>>(n) is all 0.0f without touching its pages, so
-/// the threads that fill it fault them in, not one thread before them.
-template <class T>
-struct ZeroedAllocator {
-    using value_type = T;
-    ZeroedAllocator() = default;
-    template <class U>
-    ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
-    T* allocate(std::size_t n) {
-        if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_alloc();
-        return static_cast<T*>(allocate_zeroed(n * sizeof(T)));
-    }
-    void deallocate(T* p, std::size_t n) noexcept { free_zeroed(p, n * sizeof(T)); }
-    /// Value-initialisation: the zero bits are already there.
-    template <class U>
-    void construct(U*) noexcept {}
-    template <class U, class... Args>
-    void construct(U* p, Args&&... args) {
-        ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
-    }
-    template <class U>
-    bool operator==(const ZeroedAllocator<U>&) const noexcept {
-        return true;
-    }
-};
-
-/// The same pages for arrays of anything: elements are constructed as std::allocator's are.
+/// Arrays of anything in those pages: elements are constructed as std::allocator's are.
 template <class T>
 struct HugePageAllocator {
     using value_type = T;
@@ -58,6 +31,23 @@ struct HugePageAllocator {
     template <class U>
     bool operator==(const HugePageAllocator<U>&) const noexcept {
         return true;
+    }
+};
+
+/// The same pages, with value-initialisation that leaves the zeros alone: a new
+/// std::vector<float, ZeroedAllocator<float>>(n) is all 0.0f without touching its pages, so
+/// the threads that fill it fault them in, not one thread before them.
+template <class T>
+struct ZeroedAllocator : HugePageAllocator<T> {
+    ZeroedAllocator() = default;
+    template <class U>
+    ZeroedAllocator(const ZeroedAllocator<U>&) noexcept {}
+    /// Value-initialisation: the zero bits are already there.
+    template <class U>
+    void construct(U*) noexcept {}
+    template <class U, class... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(static_cast<Args&&>(args)...);
     }
 };
 

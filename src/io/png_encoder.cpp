@@ -36,10 +36,6 @@ struct Encoding {
     png_longjmp(png, 1);
 }
 
-void on_warning(png_structp png, png_const_charp message) {
-    on_message(png, message);
-}
-
 void append(png_structp png, png_bytep data, png_size_t size) {
     auto* e = static_cast<Encoding*>(png_get_io_ptr(png));
     try {
@@ -88,7 +84,7 @@ std::string encode_png(const Image& image) {
     std::string out;
     Encoding e;
     e.out = &out;
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &e, on_message, on_warning);
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &e, on_message, on_message);
     png_infop info = png ? png_create_info_struct(png) : nullptr;
     if (!info) std::snprintf(e.error, sizeof e.error, "out of memory");
     const bool ok = info && encode(png, info, image, rows.data(), e);
